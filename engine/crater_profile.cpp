@@ -1,0 +1,79 @@
+#include "crater_profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace crater {
+
+SurfaceProfile surfaceProfile(const Particles& P, const std::vector<int>& neighbours, const ProfileOptions& o) {
+  SurfaceProfile prof;
+  prof.bin = o.bin;
+  const size_t nb = size_t(std::ceil(o.r_max / o.bin));
+  std::vector<std::vector<double>> col(nb);
+  for (size_t i = 0; i < P.size(); ++i) {
+    if (P.body[i] != kTarget || P.fixed[i]) continue;
+    if (neighbours[i] < o.min_neighbours) continue;  // isolated: airborne
+    const Vec3& x = P.x[i];
+    double r;
+    switch (o.direction) {
+      case 1: if (x.x() < 0 || std::abs(x.y()) > o.band) continue; r = x.x(); break;
+      case -1: if (x.x() > 0 || std::abs(x.y()) > o.band) continue; r = -x.x(); break;
+      case 2: if (std::abs(x.x()) > o.band) continue; r = std::abs(x.y()); break;
+      default: r = std::hypot(x.x(), x.y());
+    }
+    const size_t b = size_t(r / o.bin);
+    if (b < nb) col[b].push_back(x.z());
+  }
+  prof.r.resize(nb);
+  prof.z.assign(nb, std::numeric_limits<double>::quiet_NaN());
+  for (size_t b = 0; b < nb; ++b) {
+    prof.r[b] = (double(b) + 0.5) * o.bin;
+    auto& c = col[b];
+    if (c.empty()) continue;
+    std::sort(c.begin(), c.end(), std::greater<double>());
+    // The surface is the highest particle that sits on a connected column: a particle (or clump)
+    // above a vertical gap wider than max_gap is in flight.
+    size_t k = 0;
+    while (k + 1 < c.size() && c[k] - c[k + 1] > o.max_gap) ++k;
+    prof.z[b] = c[k];
+  }
+  return prof;
+}
+
+CraterMetrics measureCrater(const SurfaceProfile& initial, const SurfaceProfile& fin) {
+  CraterMetrics m;
+  const size_t n = std::min(initial.z.size(), fin.z.size());
+  // Pre-impact level: the mean initial surface (flat target).
+  double level = 0.0;
+  int cnt = 0;
+  for (size_t b = 0; b < n; ++b)
+    if (std::isfinite(initial.z[b])) { level += initial.z[b]; ++cnt; }
+  if (cnt == 0) return m;
+  level /= cnt;
+  // Highest point of the rim: the maximum of the final profile outside the centre bin, within
+  // the inner 90% of the profile (away from the container wall).
+  size_t best = n;
+  double top = -std::numeric_limits<double>::infinity();
+  for (size_t b = 1; b < size_t(0.9 * double(n)); ++b)
+    if (std::isfinite(fin.z[b]) && fin.z[b] > top) { top = fin.z[b]; best = b; }
+  if (best == n) return m;
+  double rr = fin.r[best];
+  // Sub-bin position of the maximum from a parabola through the neighbouring bins.
+  if (best > 0 && best + 1 < n && std::isfinite(fin.z[best - 1]) && std::isfinite(fin.z[best + 1])) {
+    const double a = fin.z[best - 1], b = fin.z[best], c = fin.z[best + 1];
+    const double den = a - 2 * b + c;
+    if (den < 0) rr += 0.5 * fin.bin * (a - c) / den;
+  }
+  double lowest = std::numeric_limits<double>::infinity();
+  for (size_t b = 0; b <= best; ++b)
+    if (std::isfinite(fin.z[b])) lowest = std::min(lowest, fin.z[b]);
+  m.rim_radius = rr;
+  m.rim_height = top - level;
+  m.floor_z = lowest - level;
+  m.depth = top - lowest;
+  m.found = m.rim_height > 0.0;
+  return m;
+}
+
+}  // namespace crater

@@ -1,0 +1,40 @@
+#pragma once
+/// @file crater_profile.hpp
+/// @brief Crater measurement, MODEL.md section 6: the surface profile z_s(r) of target material
+/// (airborne particles excluded), rim radius R_rim, depth d_c and rim height.
+#include <vector>
+
+#include "particles.hpp"
+
+namespace crater {
+
+struct SurfaceProfile {
+  double bin = 0.0;               ///< radial bin width [m]
+  std::vector<double> r;          ///< bin centres [m]
+  std::vector<double> z;          ///< surface height, NaN where a bin holds no grounded particle
+};
+
+struct CraterMetrics {
+  double rim_radius = 0.0;   ///< R_rim [m]
+  double depth = 0.0;        ///< d_c: rim top down to the lowest floor point [m]
+  double rim_height = 0.0;   ///< rim top above the pre-impact level [m]
+  double floor_z = 0.0;      ///< lowest floor point relative to the pre-impact level [m]
+  bool found = false;        ///< a rim above the pre-impact level exists
+};
+
+struct ProfileOptions {
+  double bin = 0.0;            ///< radial bin width (h)
+  double r_max = 0.0;          ///< profile extent
+  int min_neighbours = 0;      ///< fewer neighbours: airborne
+  double max_gap = 0.0;        ///< a particle above a vertical gap larger than this is airborne
+  /// Only particles with |y| <= band (3d) along a direction; <= 0: all azimuths.
+  double band = 0.0;
+  int direction = 0;           ///< 0: all azimuths; 1: +x; -1: -x; 2: +y
+};
+
+/// The surface of the target (non-fixed target particles) as a function of horizontal distance.
+SurfaceProfile surfaceProfile(const Particles& P, const std::vector<int>& neighbours, const ProfileOptions& o);
+/// Rim and depth of the final profile relative to the pre-impact profile.
+CraterMetrics measureCrater(const SurfaceProfile& initial, const SurfaceProfile& final_profile);
+
+}  // namespace crater

@@ -1,0 +1,107 @@
+/// @file main.cpp
+/// @brief The `crater` command: run one scene, or print granular sound speeds.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "config_reader.hpp"
+#include "simulation.hpp"
+
+using namespace crater;
+
+namespace {
+
+struct RunArgs {
+  std::string scene, out;
+  int threads = 0;
+  std::vector<std::string> set;
+  bool quiet = false;
+};
+
+struct SoundArgs {
+  std::string material;
+  double porosity = 0.4, poisson = 0.25, pressure = 0.0;
+  bool json = false;
+};
+
+int runScene(const RunArgs& a) {
+  Scene s = loadScene(a.scene, a.set);
+  Simulation sim(std::move(s));
+  RunOptions o;
+  o.out_dir = a.out;
+  o.threads = a.threads;
+  o.progress = !a.quiet;
+  const auto res = sim.run(o);
+  if (!a.quiet)
+    std::printf("R_rim = %.4g m, d_c = %.4g m, %ld particles, %ld steps, %.3g s wall, energy error %.3g%%\n",
+                res["crater"]["rim_radius_m"].get<double>(), res["crater"]["depth_m"].get<double>(),
+                long(res["run"]["particles"].get<size_t>()), res["run"]["steps"].get<long>(),
+                res["run"]["wall_s"].get<double>(), 100.0 * res["run"]["energy_error"].get<double>());
+  return 0;
+}
+
+int soundSpeed(const SoundArgs& a) {
+  const MaterialLibrary lib = MaterialLibrary::builtin();
+  ObjectReader check(nlohmann::json{{"porosity", a.porosity}, {"poisson", a.poisson}, {"pressure", a.pressure}}, "");
+  check.number("porosity", 0.0, 1.0, true);
+  check.number("poisson", -1.0, 0.5, true, true);
+  check.number("pressure", 0.0, 1e12);
+  const Material m = lib.resolve(a.material, a.porosity, a.poisson, "--material");
+  double vp, vs, rho;
+  if (m.kind == MaterialKind::Granular) {
+    vp = m.granular.vp(a.pressure);
+    vs = m.granular.vs(a.pressure);
+    rho = m.granular.density(a.pressure);
+  } else {
+    vp = m.elastic.vp();
+    vs = m.elastic.vs();
+    rho = m.elastic.density(a.pressure);
+  }
+  if (a.json) {
+    std::cout << nlohmann::json{{"material", m.name}, {"porosity", a.porosity}, {"poisson", a.poisson},
+                                {"pressure_pa", a.pressure}, {"density_kg_m3", rho}, {"vp_m_s", vp}, {"vs_m_s", vs}}
+                     .dump()
+              << "\n";
+  } else {
+    std::printf("%s at P = %g Pa (porosity %g, Poisson %g): rho = %.6g kg/m^3, V_p = %.6g m/s, V_s = %.6g m/s\n",
+                m.name.c_str(), a.pressure, a.porosity, a.poisson, rho, vp, vs);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"crater: elastic-plastic SPH impacts into sand"};
+  app.require_subcommand(1);
+  RunArgs ra;
+  auto* run = app.add_subcommand("run", "run one scene");
+  run->add_option("scene", ra.scene, "scene file (JSON)")->required()->check(CLI::ExistingFile);
+  run->add_option("--out", ra.out, "output folder")->required();
+  run->add_option("--threads", ra.threads, "OpenMP threads (0: default)")->check(CLI::Range(0, 1024));
+  run->add_option("--set", ra.set, "override a scene field: FIELD.PATH=VALUE (repeatable)");
+  run->add_flag("--quiet", ra.quiet, "no progress line or summary");
+  SoundArgs sa;
+  auto* snd = app.add_subcommand("sound-speed", "V_p and V_s of the granular law at a pressure");
+  snd->add_option("--material", sa.material, "material name")->required();
+  snd->add_option("--porosity", sa.porosity, "porosity, [0, 1)");
+  snd->add_option("--poisson", sa.poisson, "target Poisson ratio, (-1, 0.5)");
+  snd->add_option("--pressure", sa.pressure, "pressure [Pa], >= 0")->required();
+  snd->add_flag("--json", sa.json, "print JSON");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (*run) return runScene(ra);
+    if (*snd) return soundSpeed(sa);
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "crater: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "crater: failed: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,54 @@
+#pragma once
+/// @file material.hpp
+/// @brief A resolved material of a run: its equation of state and its yield law.
+#include <string>
+#include <vector>
+#include <nlohmann/json.hpp>
+
+#include "materials/linear_elastic.hpp"
+#include "materials/walton_granular.hpp"
+#include "materials/yield.hpp"
+
+namespace crater {
+
+enum class MaterialKind { Granular, Elastic };
+
+/// One material as the solver sees it: immutable, no particle state.
+struct Material {
+  std::string name;
+  MaterialKind kind = MaterialKind::Granular;
+  WaltonGranular granular{};   ///< valid when kind == Granular (Drucker-Prager yield)
+  LinearElastic elastic{};     ///< valid when kind == Elastic (von Mises yield)
+  DruckerPrager dp{0.0};
+  VonMises vm{0.0};
+  double grain_bulk_modulus = 0.0;  ///< informational (granular)
+
+  double referenceDensity() const { return kind == MaterialKind::Granular ? granular.rho0() : elastic.rho_ref; }
+  double pressure(double rho) const {
+    return kind == MaterialKind::Granular ? granular.pressure(rho) : elastic.pressure(rho);
+  }
+  double densityAt(double P) const {
+    return kind == MaterialKind::Granular ? granular.density(P) : elastic.density(P);
+  }
+  double yieldStrength(double p) const { return kind == MaterialKind::Granular ? dp.strength(p) : vm.strength(p); }
+};
+
+/// Material definitions (before porosity / Poisson ratio of a target are applied), as JSON.
+class MaterialLibrary {
+ public:
+  /// The built-in library (engine/materials/library.json, compiled in).
+  static MaterialLibrary builtin();
+  /// Add or override entries; throws SceneError naming "materials.<name>.<field>".
+  void merge(const nlohmann::json& overrides, const std::string& path = "materials");
+  bool contains(const std::string& name) const;
+  std::vector<std::string> names() const;
+  /// Resolve a named material. Granular materials take the target porosity and Poisson ratio.
+  Material resolve(const std::string& name, double porosity, double poisson, const std::string& path) const;
+  Material resolve(const std::string& name, const std::string& path) const { return resolve(name, 0.4, 0.25, path); }
+
+ private:
+  nlohmann::json entries_ = nlohmann::json::object();
+  std::string canonical(const std::string& name, const std::string& path) const;
+};
+
+}  // namespace crater

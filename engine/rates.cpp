@@ -1,0 +1,292 @@
+#include "rates.hpp"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace crater {
+
+RateEvaluator::RateEvaluator(SolverConfig cfg, std::vector<Material> materials)
+    : cfg_(std::move(cfg)), materials_(std::move(materials)), kernel_(cfg_.h, cfg_.support, cfg_.dim()) {}
+
+double RateEvaluator::sphMass(const Particles& P, size_t i) const {
+  if (cfg_.geometry == Geometry::RZ) return P.mass[i] / (2.0 * M_PI * std::max(P.x[i].x(), cfg_.axisRadius()));
+  return P.mass[i];
+}
+
+void RateEvaluator::computeEos(const Particles& P, EosState& eos) const {
+  const size_t n = P.size();
+  eos.p.resize(n);
+  eos.c.resize(n);
+  eos.c_signal.resize(n);
+  eos.G.resize(n);
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) {
+    const Material& m = materials_[P.material[i]];
+    if (m.kind == MaterialKind::Granular) {
+      const double p = m.granular.pressure(P.rho[i]);
+      const double K = m.granular.bulk_modulus(p, P.rho[i]);
+      eos.p[i] = p;
+      eos.c[i] = std::sqrt(K / P.rho[i]);
+      eos.G[i] = m.granular.shear_to_bulk() * K;
+      // Time-step signal speed: bulk sound speed, floored (it vanishes as P -> 0), MODEL.md 1 and 3.
+      eos.c_signal[i] = std::max(eos.c[i], cfg_.c_floor);
+    } else {
+      eos.p[i] = m.elastic.pressure(P.rho[i]);
+      eos.c[i] = m.elastic.bulk_sound_speed();
+      eos.G[i] = m.elastic.G;
+      // The projectile's elastic (P-wave) speed bounds the step (MODEL.md 1).
+      eos.c_signal[i] = m.elastic.vp();
+    }
+  }
+}
+
+NeighbourData RateEvaluator::ghostData(const Ghost& g) const {
+  NeighbourData m = data_[g.src];
+  if (g.flip_x) { m.x = -m.x; m.vx = -m.vx; m.T[3] = -m.T[3]; m.T[4] = -m.T[4]; }
+  if (g.flip_y) { m.y = -m.y; m.vy = -m.vy; m.T[3] = -m.T[3]; m.T[5] = -m.T[5]; }
+  m.x += g.shift_x;
+  m.y += g.shift_y;
+  return m;
+}
+
+bool RateEvaluator::needsRebuild(const Particles& P) const {
+  if (x_ref_.size() != P.size()) return true;
+  const double lim2 = std::pow(0.5 * kSkin * cfg_.h, 2);
+  for (size_t i = 0; i < P.size(); ++i)
+    if ((P.x[i] - x_ref_[i]).squaredNorm() > lim2) return true;
+  return false;
+}
+
+void RateEvaluator::rebuild(const Particles& P) {
+  ++rebuilds_;
+  const size_t n = P.size();
+  const double reach = kernel_.radius() + kSkin * cfg_.h;
+  x_ref_ = P.x;
+  // Ghosts of the particles within reach of a boundary. Rules apply in order to real
+  // particles and to the ghosts of earlier rules, so two planes also give the corner images.
+  // Mirror planes sit at 0 (r-z axis, 3d symmetry planes).
+  ghosts_.clear();
+  std::vector<Vec3> pos(P.x.begin(), P.x.end());
+  for (const GhostRule& g : cfg_.ghosts) {
+    const size_t n_now = pos.size();
+    for (size_t k = 0; k < n_now; ++k) {
+      const double q = pos[k][g.axis];
+      Ghost base = k < n ? Ghost{uint32_t(k), false, false, 0.0, 0.0} : ghosts_[k - n];
+      if (g.kind == GhostRule::Mirror) {
+        if (q - g.lo >= reach) continue;
+        Ghost m = base;
+        if (g.axis == 0) { m.flip_x = !m.flip_x; m.shift_x = -m.shift_x; }
+        else { m.flip_y = !m.flip_y; m.shift_y = -m.shift_y; }
+        Vec3 p = pos[k];
+        p[g.axis] = 2.0 * g.lo - p[g.axis];
+        ghosts_.push_back(m);
+        pos.push_back(p);
+      } else {
+        const double L = g.hi - g.lo;
+        for (int side = -1; side <= 1; side += 2) {
+          if (side < 0 ? (q - g.lo >= reach) : (g.hi - q > reach)) continue;
+          Ghost m = base;
+          const double s = side < 0 ? L : -L;
+          (g.axis == 0 ? m.shift_x : m.shift_y) += s;
+          Vec3 p = pos[k];
+          p[g.axis] += s;
+          ghosts_.push_back(m);
+          pos.push_back(p);
+        }
+      }
+    }
+  }
+  grid_.build(pos, reach, cfg_.geometry == Geometry::RZ);
+  const size_t total = pos.size();
+  packed_src_.resize(total);
+  std::vector<uint32_t> slot_of(total);
+  real_slots_.clear();
+  for (size_t k = 0; k < total; ++k) {
+    packed_src_[k] = grid_.original(k);
+    slot_of[grid_.original(k)] = uint32_t(k);
+    if (grid_.original(k) < n) real_slots_.push_back(uint32_t(k));
+  }
+  // Candidate lists in the grid's fixed order (sorted slot order within each row).
+  const double reach2 = reach * reach;
+  std::vector<std::vector<uint32_t>> lists(real_slots_.size());
+#pragma omp parallel for schedule(dynamic, 64)
+  for (size_t r = 0; r < real_slots_.size(); ++r) {
+    const uint32_t ki = real_slots_[r];
+    const Vec3& xi = pos[packed_src_[ki]];
+    // The cell of ki: find it from the grid (cellStart is monotone, so binary search).
+    size_t lo = 0, hi = grid_.cellCount();
+    while (hi - lo > 1) {
+      const size_t mid = (lo + hi) / 2;
+      if (grid_.cellStart(mid) <= ki) lo = mid; else hi = mid;
+    }
+    while (grid_.cellStart(lo + 1) <= ki) ++lo;
+    CellGrid::Ranges ranges;
+    const int nr = grid_.neighbourRanges(lo, ranges);
+    auto& L = lists[r];
+    for (int q = 0; q < nr; ++q)
+      for (uint32_t kj = ranges[q].begin; kj < ranges[q].end; ++kj) {
+        if (kj == ki) continue;
+        if ((pos[packed_src_[kj]] - xi).squaredNorm() < reach2) L.push_back(kj);
+      }
+  }
+  list_start_.assign(real_slots_.size() + 1, 0);
+  for (size_t r = 0; r < lists.size(); ++r) list_start_[r + 1] = list_start_[r] + uint32_t(lists[r].size());
+  list_.resize(list_start_.back());
+  for (size_t r = 0; r < lists.size(); ++r) std::copy(lists[r].begin(), lists[r].end(), list_.begin() + list_start_[r]);
+}
+
+void RateEvaluator::evaluate(const Particles& P, Rates& out) {
+  const size_t n = P.size();
+  computeEos(P, eos_);
+  out.resize(n);
+  neighbours_.assign(n, 0);
+
+  // ---- neighbour data of the real particles (original order) ----
+  data_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) {
+    NeighbourData& d = data_[i];
+    d.x = P.x[i].x(); d.y = P.x[i].y(); d.z = P.x[i].z();
+    d.vx = P.v[i].x(); d.vy = P.v[i].y(); d.vz = P.v[i].z();
+    d.rho = P.rho[i];
+    d.m = sphMass(P, i);
+    d.V = d.m / d.rho;
+    d.c = eos_.c[i];
+    const double ir2 = 1.0 / (d.rho * d.rho);
+    d.pr = eos_.p[i] * ir2;
+    const Mat3& S = P.S[i];
+    d.T[0] = (S(0, 0) - eos_.p[i]) * ir2;
+    d.T[1] = (S(1, 1) - eos_.p[i]) * ir2;
+    d.T[2] = (S(2, 2) - eos_.p[i]) * ir2;
+    d.T[3] = S(0, 1) * ir2;
+    d.T[4] = S(0, 2) * ir2;
+    d.T[5] = S(1, 2) * ir2;
+  }
+  if (needsRebuild(P)) rebuild(P);
+  // ---- packed copy in the list's sorted order, ghosts refreshed from their sources ----
+  packed_.resize(packed_src_.size());
+#pragma omp parallel for schedule(static)
+  for (size_t k = 0; k < packed_src_.size(); ++k) {
+    const uint32_t s = packed_src_[k];
+    packed_[k] = s < n ? data_[s] : ghostData(ghosts_[s - n]);
+  }
+
+  const double h = cfg_.h, h2 = h * h, rc2 = kernel_.radius2();
+  const double norm = kernel_.norm(), inv_h2 = kernel_.invH2();
+  const double alpha = cfg_.alpha, beta = cfg_.beta;
+  const bool rz = cfg_.geometry == Geometry::RZ;
+  double dt_min = std::numeric_limits<double>::infinity();
+
+#pragma omp parallel for schedule(dynamic, 256) reduction(min : dt_min)
+  for (size_t r = 0; r < real_slots_.size(); ++r) {
+    {
+      const uint32_t ki = real_slots_[r];
+      const size_t i = packed_src_[ki];
+      const NeighbourData& a = packed_[ki];
+      double A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // sum V_j (v_j - v_i) (x) gradW
+      double M[6] = {0, 0, 0, 0, 0, 0};                   // sum V_j gradW (x) (x_j - x_i): xx yy zz xy xz yz
+      double ax = 0, ay = 0, az = 0, du = 0, mu_max = 0;
+      int count = 0;
+      {
+        for (uint32_t q = list_start_[r]; q < list_start_[r + 1]; ++q) {
+          const NeighbourData& b = packed_[list_[q]];
+          const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+          const double r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 >= rc2) continue;
+          ++count;
+          const double W = norm * std::exp(-r2 * inv_h2);
+          const double F = -2.0 * inv_h2 * W;          // grad_i W = F (x_i - x_j)
+          const double gx = F * dx, gy = F * dy, gz = F * dz;
+          const double dvx = b.vx - a.vx, dvy = b.vy - a.vy, dvz = b.vz - a.vz;
+          const double vg = dvx * gx + dvy * gy + dvz * gz;
+          const double Vj = b.V;
+          A[0][0] += Vj * dvx * gx; A[0][1] += Vj * dvx * gy; A[0][2] += Vj * dvx * gz;
+          A[1][0] += Vj * dvy * gx; A[1][1] += Vj * dvy * gy; A[1][2] += Vj * dvy * gz;
+          A[2][0] += Vj * dvz * gx; A[2][1] += Vj * dvz * gy; A[2][2] += Vj * dvz * gz;
+          const double VF = -Vj * F;  // gradW (x) (x_j - x_i) = -F dx (x) dx
+          M[0] += VF * dx * dx; M[1] += VF * dy * dy; M[2] += VF * dz * dz;
+          M[3] += VF * dx * dy; M[4] += VF * dx * dz; M[5] += VF * dy * dz;
+          // Monaghan viscosity, approaching pairs only: (v_i - v_j).(x_i - x_j) < 0.
+          double Pi = 0.0;
+          const double vr = -(dvx * dx + dvy * dy + dvz * dz);
+          if (vr < 0.0) {
+            const double mu = h * vr / (r2 + 0.01 * h2);
+            Pi = (-alpha * mu * 0.5 * (a.c + b.c) + beta * mu * mu) / (0.5 * (a.rho + b.rho));
+            mu_max = std::max(mu_max, -mu);
+          }
+          // Momentum: m_j [sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi I] . grad_i W.
+          const double t0 = a.T[0] + b.T[0], t1 = a.T[1] + b.T[1], t2 = a.T[2] + b.T[2];
+          const double t3 = a.T[3] + b.T[3], t4 = a.T[4] + b.T[4], t5 = a.T[5] + b.T[5];
+          const double mj = b.m;
+          ax += mj * ((t0 - Pi) * gx + t3 * gy + t4 * gz);
+          ay += mj * (t3 * gx + (t1 - Pi) * gy + t5 * gz);
+          az += mj * (t4 * gx + t5 * gy + (t2 - Pi) * gz);
+          // Energy, pressure and viscosity part.
+          du -= 0.5 * mj * (a.pr + b.pr + Pi) * vg;
+        }
+      }
+      neighbours_[i] = count;
+
+      // ---- per-particle terms ----
+      const Material& mat = materials_[P.material[i]];
+      const double rho = a.rho;
+      double hoop = 0.0;
+      if (rz) hoop = a.vx / std::max(a.x, cfg_.axisRadius());  // eps_tt = v_r / r
+      Mat3 Ap;
+      Ap << A[0][0], A[0][1], A[0][2], A[1][0], A[1][1], A[1][2], A[2][0], A[2][1], A[2][2];
+      Ap(1, 1) += hoop;
+      const double div = Ap.trace();
+      out.drho[i] = -rho * div;
+
+      // Velocity gradient of the stress rate: corrected, d_b v^a = (A L^T)_ab, L = M^-1.
+      Mat3 gradv = Ap;
+      if (cfg_.kernel_correction) {
+        Mat3 Mm;
+        Mm << M[0], M[3], M[4], M[3], M[1], M[5], M[4], M[5], M[2];
+        if (rz) Mm(1, 1) = 1.0;
+        const double det = Mm.determinant();
+        const double scale = Mm.trace() / 3.0;
+        if (std::abs(det) > 1e-3 * scale * scale * scale) {
+          Mat3 Asph = Ap;
+          Asph(1, 1) -= hoop;
+          gradv = Asph * Mm.inverse().transpose();
+          gradv(1, 1) += hoop;
+        }
+      }
+      const Mat3 eps = 0.5 * (gradv + gradv.transpose());
+      const Mat3 Rot = 0.5 * (gradv - gradv.transpose());
+      const Mat3& S = P.S[i];
+      out.dS[i] = 2.0 * eos_.G[i] * (eps - eps.trace() / 3.0 * Mat3::Identity()) + S * Rot.transpose() + Rot * S;
+
+      // Energy: deviatoric work with the plain gradient, plus the hoop pressure work in rz.
+      const Mat3 Asym = 0.5 * (Ap + Ap.transpose());
+      out.du[i] = du + S.cwiseProduct(Asym).sum() / rho - (rz ? eos_.p[i] / rho * hoop : 0.0);
+
+      Vec3 acc(ax, ay, az);
+      if (rz) {
+        const double ir = 1.0 / std::max(a.x, cfg_.axisRadius());
+        acc.x() += (S(0, 0) - S(1, 1)) / rho * ir;  // (sigma_rr - sigma_tt) / (rho r)
+        acc.z() += S(0, 2) / rho * ir;              // sigma_rz / (rho r)
+      }
+      acc.z() -= cfg_.gravity;
+      if (cfg_.damping_rate > 0.0) acc -= cfg_.damping_rate * P.v[i];
+      if (P.fixed[i]) acc.setZero();
+      out.dv[i] = acc;
+
+      // Stable step: Courant with |div v|, viscosity, force (MODEL.md 1; Monaghan 1989).
+      const double cs = eos_.c_signal[i];
+      double dt_i = cfg_.cfl * h / (cs + h * std::abs(div));
+      dt_i = std::min(dt_i, cfg_.cfl * h / (cs + 0.6 * (alpha * cs + beta * mu_max)));
+      const double an = acc.norm();
+      if (!P.fixed[i] && an > 0.0) dt_i = std::min(dt_i, 0.25 * std::sqrt(h / an));
+      (void)mat;
+      dt_min = std::min(dt_min, dt_i);
+    }
+  }
+  out.dt_limit = dt_min;
+}
+
+}  // namespace crater

@@ -1,0 +1,80 @@
+#pragma once
+/// @file rates.hpp
+/// @brief The right-hand side of the balance laws of MODEL.md section 1 in one fused,
+/// gather-style pair loop: each particle sums its own neighbours in the cell grid's fixed
+/// order, so the result does not depend on the thread count.
+#include <vector>
+
+#include "cell_grid.hpp"
+#include "kernel.hpp"
+#include "materials/material.hpp"
+#include "particles.hpp"
+#include "solver_config.hpp"
+
+namespace crater {
+
+/// What a neighbour contributes, packed in the grid's sorted order.
+struct NeighbourData {
+  double x, y, z, vx, vy, vz;
+  double m;      ///< SPH mass (rz: ring mass / (2 pi r))
+  double V;      ///< m / rho
+  double rho;
+  double c;      ///< bulk sound speed (artificial viscosity)
+  double pr;     ///< p / rho^2
+  double T[6];   ///< sigma / rho^2: xx, yy, zz, xy, xz, yz
+};
+
+/// Per-particle quantities of the equation of state at the current density.
+struct EosState {
+  std::vector<double> p, c, c_signal, G;
+};
+
+class RateEvaluator {
+ public:
+  RateEvaluator(SolverConfig cfg, std::vector<Material> materials);
+
+  /// Compute all rates and the stable time step for a state.
+  void evaluate(const Particles& P, Rates& out);
+  /// Pressure, sound speeds and shear modulus of every particle.
+  void computeEos(const Particles& P, EosState& eos) const;
+  /// SPH mass of particle i for the pair sums (rz: per radian of the ring, divided by r).
+  double sphMass(const Particles& P, size_t i) const;
+
+  const SolverConfig& config() const { return cfg_; }
+  const std::vector<Material>& materials() const { return materials_; }
+  const GaussianKernel& kernel() const { return kernel_; }
+  /// Neighbour counts of the last evaluation (real particles, excluding self).
+  const std::vector<int>& neighbourCounts() const { return neighbours_; }
+  size_t ghostCount() const { return ghosts_.size(); }
+  /// Neighbour-list rebuilds so far.
+  long rebuilds() const { return rebuilds_; }
+  /// Extra search radius of the neighbour list, in units of h: the list is rebuilt once any
+  /// particle has moved more than half of it.
+  static constexpr double kSkin = 0.3;
+
+ private:
+  SolverConfig cfg_;
+  std::vector<Material> materials_;
+  GaussianKernel kernel_;
+  /// A ghost: the image of a real particle through mirror planes and periodic shifts.
+  struct Ghost {
+    uint32_t src;
+    bool flip_x, flip_y;
+    double shift_x, shift_y;
+  };
+  CellGrid grid_;
+  EosState eos_;
+  std::vector<NeighbourData> data_, packed_;
+  std::vector<Ghost> ghosts_;
+  std::vector<uint32_t> packed_src_;   ///< packed (sorted) slot -> real index or n + ghost index
+  std::vector<uint32_t> real_slots_;   ///< packed slots of the real particles, in sorted order
+  std::vector<uint32_t> list_start_, list_;  ///< per real slot (sorted order): candidate slots
+  std::vector<Vec3> x_ref_;            ///< positions at the last rebuild
+  std::vector<int> neighbours_;
+  long rebuilds_ = 0;
+  bool needsRebuild(const Particles& P) const;
+  void rebuild(const Particles& P);
+  NeighbourData ghostData(const Ghost& g) const;
+};
+
+}  // namespace crater

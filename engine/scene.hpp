@@ -1,0 +1,75 @@
+#pragma once
+/// @file scene.hpp
+/// @brief A scene (one impact simulation) parsed once into typed, validated structs.
+#include <string>
+#include <vector>
+#include <nlohmann/json.hpp>
+
+#include "materials/material.hpp"
+
+namespace crater {
+
+enum class Geometry { ThreeD, RZ };
+enum class TargetShape { Hemisphere, Box, Cylinder };
+enum class WallKind { Shell, Floor };
+
+struct TargetSpec {
+  TargetShape shape = TargetShape::Hemisphere;
+  bool radius_auto = false;   ///< "radius": "auto": sized by crater planning (pi-scaling)
+  double radius = 0.15;       ///< hemisphere / cylinder radius [m]
+  double depth = 0.0;         ///< cylinder / box depth [m] (0: equal to radius)
+  double size_x = 0.0, size_y = 0.0;  ///< box full widths [m]
+  double shell = 0.005;       ///< fixed container wall thickness [m]
+  WallKind walls = WallKind::Shell;
+  bool periodic = false;      ///< box only: periodic in x and y
+  std::string material = "quartz";
+  double porosity = 0.4;
+  double poisson = 0.25;
+};
+
+struct ProjectileSpec {
+  bool present = true;
+  std::string shape = "cylinder";  ///< cylinder | sphere
+  double radius = 0.005;
+  double height = 0.01;
+  std::string material = "polycarbonate";
+  double speed = 100.0;
+  double angle_deg = 90.0;         ///< from the horizontal; 90 = vertical, downrange +x
+};
+
+struct RunSpec {
+  double end_time = 0.3;
+  double settle_time = -1.0;   ///< < 0: automatic (see settle.cpp)
+  double cfl = 0.5;
+  double energy_interval = 0.0; ///< 0: automatic (end_time / 500)
+  int snapshots = 0;            ///< VTU snapshots over the run (0: none)
+  bool auto_end = false;        ///< stop once the crater has stopped growing
+};
+
+struct Scene {
+  Geometry geometry = Geometry::ThreeD;
+  bool symmetry_x = false;  ///< mirror plane x = 0 (3d only)
+  bool symmetry_y = false;  ///< mirror plane y = 0 (3d only)
+  TargetSpec target;
+  ProjectileSpec projectile;
+  double h = 0.00258;
+  double support = 2.0;     ///< kernel cut-off in units of h
+  double gravity = 9.8;
+  double alpha = 1.0, beta = 2.0;
+  bool kernel_correction = true;
+  RunSpec run;
+  MaterialLibrary library = MaterialLibrary::builtin();
+  nlohmann::json source;    ///< the scene as given (after overrides)
+
+  Material targetMaterial() const;
+  Material projectileMaterial() const;
+  /// The full scene with every default filled in, for result files and point hashing.
+  nlohmann::json resolved() const;
+};
+
+/// Parse and validate; throws SceneError with the field path on any problem.
+Scene parseScene(const nlohmann::json& j);
+/// Read a scene file, apply --set overrides, parse.
+Scene loadScene(const std::string& file, const std::vector<std::string>& overrides = {});
+
+}  // namespace crater

@@ -1,0 +1,147 @@
+#include "setup.hpp"
+
+#include <cmath>
+
+#include "config_reader.hpp"
+
+namespace crater {
+
+namespace {
+
+/// Lattice coordinates (k + 1/2) h covering [-half, half] (or [0, half] on a symmetry plane).
+std::vector<double> latticeAxis(double half, double h, bool positive_only) {
+  std::vector<double> c;
+  const long n = long(std::ceil(half / h)) + 1;
+  for (long k = positive_only ? 0 : -n; k < n; ++k) {
+    const double q = (double(k) + 0.5) * h;
+    if (std::abs(q) <= half + 1e-12 * h) c.push_back(q);
+  }
+  return c;
+}
+
+struct Placement {
+  bool inside = false, fixed = false;
+};
+
+Placement classify(const TargetSpec& T, double x, double y, double z) {
+  Placement p;
+  const double d = -z;  // depth below the free surface
+  const double rh = std::sqrt(x * x + y * y);
+  switch (T.shape) {
+    case TargetShape::Hemisphere: {
+      const double r = std::sqrt(rh * rh + z * z);
+      p.inside = r <= T.radius && d >= 0.0;
+      p.fixed = T.walls == WallKind::Shell ? r > T.radius - T.shell : d > T.radius - T.shell;
+      break;
+    }
+    case TargetShape::Cylinder:
+      p.inside = rh <= T.radius && d <= T.depth;
+      p.fixed = d > T.depth - T.shell || (T.walls == WallKind::Shell && rh > T.radius - T.shell);
+      break;
+    case TargetShape::Box: {
+      const double hx = 0.5 * T.size_x, hy = 0.5 * T.size_y;
+      p.inside = std::abs(x) <= hx && std::abs(y) <= hy && d <= T.depth;
+      const bool side = !T.periodic && T.walls == WallKind::Shell &&
+                        (std::abs(x) > hx - T.shell || std::abs(y) > hy - T.shell);
+      p.fixed = d > T.depth - T.shell || side;
+      break;
+    }
+  }
+  return p;
+}
+
+}  // namespace
+
+void buildTarget(const Scene& s, const Material& m, Particles& P) {
+  const auto& T = s.target;
+  const double h = s.h;
+  const bool rz = s.geometry == Geometry::RZ;
+  const double half_x = T.shape == TargetShape::Box ? 0.5 * T.size_x : T.radius;
+  const double half_y = T.shape == TargetShape::Box ? 0.5 * T.size_y : T.radius;
+  const double depth = T.shape == TargetShape::Hemisphere ? T.radius : T.depth;
+  // Periodic boxes tile exactly: the lattice spans [-L/2, L/2) with no overlap at the seam.
+  const auto xs = latticeAxis(half_x, h, rz || s.symmetry_x);
+  const auto ys = rz ? std::vector<double>{0.0} : latticeAxis(half_y, h, s.symmetry_y);
+  const double rho0 = m.granular.rho0();
+  for (long k = 0;; ++k) {
+    const double z = -(double(k) + 0.5) * h;
+    if (-z > depth) break;
+    // Lithostatic start: P = rho_0 g d, density from the inverse granular law (MODEL.md 5).
+    const double rho = m.granular.density(rho0 * s.gravity * (-z));
+    for (double y : ys) {
+      for (double x : xs) {
+        const Placement pl = classify(T, x, y, z);
+        if (!pl.inside) continue;
+        const double mass = rz ? 2.0 * M_PI * x * rho * h * h : rho * h * h * h;
+        P.add(Vec3(x, y, z), Vec3::Zero(), rho, mass, kTargetMaterial, pl.fixed, kTarget);
+      }
+    }
+  }
+}
+
+size_t buildProjectile(const Scene& s, const Material& m, Particles& P) {
+  const auto& pr = s.projectile;
+  if (!pr.present) return 0;
+  const double h = s.h;
+  const bool rz = s.geometry == Geometry::RZ;
+  const double rho = m.referenceDensity();
+  const double th = pr.angle_deg * M_PI / 180.0;
+  const Vec3 vel = pr.speed * Vec3(std::cos(th), 0.0, -std::sin(th));
+  // Lowest layer one spacing above the target's top layer (at -h/2): the faces touch.
+  const double z0 = 0.5 * h;
+  const double height = pr.shape == "sphere" ? 2.0 * pr.radius : pr.height;
+  const auto xs = latticeAxis(pr.radius, h, rz || s.symmetry_x);
+  const auto ys = rz ? std::vector<double>{0.0} : latticeAxis(pr.radius, h, s.symmetry_y);
+  size_t added = 0;
+  for (long k = 0; (double(k) + 0.5) * h <= height + 1e-9 * h || k == 0; ++k) {
+    const double zc = z0 + double(k) * h;
+    for (double y : ys)
+      for (double x : xs) {
+        const double rh2 = x * x + y * y;
+        bool in;
+        if (pr.shape == "sphere") {
+          const double dz = (double(k) + 0.5) * h - pr.radius;
+          in = rh2 + dz * dz <= pr.radius * pr.radius * (1 + 1e-12);
+        } else {
+          in = rh2 <= pr.radius * pr.radius * (1 + 1e-12);
+        }
+        if (!in) continue;
+        const double mass = rz ? 2.0 * M_PI * x * rho * h * h : rho * h * h * h;
+        P.add(Vec3(x, y, zc), vel, rho, mass, kProjectileMaterial, false, kProjectile);
+        ++added;
+      }
+  }
+  if (added == 0)
+    throw SceneError("projectile.radius = " + std::to_string(pr.radius) + " is too small for h = " +
+                     std::to_string(h) + ": no lattice point falls inside the projectile");
+  return added;
+}
+
+SolverConfig solverConfigFor(const Scene& s, const Material& target) {
+  SolverConfig c;
+  c.geometry = s.geometry;
+  c.h = s.h;
+  c.support = s.support;
+  c.gravity = s.gravity;
+  c.alpha = s.alpha;
+  c.beta = s.beta;
+  c.cfl = s.run.cfl;
+  c.kernel_correction = s.kernel_correction;
+  // Floor: the bulk sound speed at the lithostatic pressure one smoothing length deep (MODEL.md 3).
+  const double rho0 = target.granular.rho0();
+  const double pf = std::max(rho0 * s.gravity * s.h, 1.0);
+  c.c_floor = target.granular.bulk_sound_speed(pf, target.granular.density(pf));
+  if (s.geometry == Geometry::RZ) c.ghosts.push_back({GhostRule::Mirror, 0, 0.0, 0.0});
+  if (s.symmetry_x) c.ghosts.push_back({GhostRule::Mirror, 0, 0.0, 0.0});
+  if (s.symmetry_y) c.ghosts.push_back({GhostRule::Mirror, 1, 0.0, 0.0});
+  if (s.target.periodic) {
+    // latticeAxis puts n = floor(half/h + 1/2) points per side: the periodic width is 2 n h.
+    const double hx = 0.5 * s.target.size_x, hy = 0.5 * s.target.size_y;
+    const double Lx = 2.0 * std::floor(hx / s.h + 0.5) * s.h, Ly = 2.0 * std::floor(hy / s.h + 0.5) * s.h;
+    c.ghosts.push_back({GhostRule::Periodic, 0, -0.5 * Lx, 0.5 * Lx});
+    c.ghosts.push_back({GhostRule::Periodic, 1, -0.5 * Ly, 0.5 * Ly});
+  }
+  return c;
+}
+
+}  // namespace crater

@@ -1,0 +1,249 @@
+#include "simulation.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "config_reader.hpp"
+#include "progress.hpp"
+#include "setup.hpp"
+#include "version.hpp"
+#include "vtk_writer.hpp"
+
+namespace crater {
+
+namespace {
+std::vector<Material> runMaterials(const Scene& s) {
+  std::vector<Material> m{s.targetMaterial()};
+  m.push_back(s.projectile.present ? s.projectileMaterial() : s.library.resolve("polycarbonate", "projectile.material"));
+  return m;
+}
+}  // namespace
+
+void writeFileAtomic(const std::string& file, const std::string& text) {
+  const std::string tmp = file + ".tmp";
+  {
+    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
+    if (!o) throw std::runtime_error("cannot write " + tmp);
+    o << text;
+    o.flush();
+    if (!o) throw std::runtime_error("write failed: " + tmp);
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+Simulation::Simulation(Scene scene)
+    : scene_(std::move(scene)),
+      materials_(runMaterials(scene_)),
+      cfg_(solverConfigFor(scene_, materials_[kTargetMaterial])),
+      ev_(cfg_, materials_) {}
+
+double Simulation::projectileMass() const {
+  double m = 0.0;
+  for (size_t i = 0; i < P_.size(); ++i)
+    if (P_.body[i] == kProjectile) m += P_.mass[i];
+  return m;
+}
+
+void Simulation::prepareTarget() {
+  P_ = Particles{};
+  buildTarget(scene_, materials_[kTargetMaterial], P_);
+  if (P_.size() == 0) throw SceneError("target: no particle inside the target at this resolution");
+  // Settling: damped relaxation of the discretised lithostatic state to the SPH equilibrium.
+  // The damping rate is ~ twice the lowest compressional eigenfrequency pi c / (2 D) of the
+  // column (critical damping), with c the bulk sound speed at mid depth; 30 e-folds of it.
+  const auto& g = materials_[kTargetMaterial].granular;
+  const double depth = scene_.target.shape == TargetShape::Hemisphere ? scene_.target.radius : scene_.target.depth;
+  const double p_mid = std::max(g.rho0() * scene_.gravity * 0.5 * depth, 1.0);
+  const double c_mid = g.bulk_sound_speed(p_mid, g.density(p_mid));
+  const double rate = M_PI * c_mid / depth;
+  settle_time_ = scene_.run.settle_time >= 0.0 ? scene_.run.settle_time : (scene_.gravity > 0 ? 30.0 / rate : 0.0);
+  if (settle_time_ > 0.0) {
+    SolverConfig damped = cfg_;
+    damped.damping_rate = rate;
+    RateEvaluator ev(damped, materials_);
+    Integrator integ;
+    double t = 0.0;
+    while (t < settle_time_ * (1.0 - 1e-12)) t += integ.step(P_, ev, settle_time_ - t);
+  }
+  for (size_t i = 0; i < P_.size(); ++i) {
+    P_.v[i].setZero();
+    P_.u[i] = 0.0;
+  }
+  Rates r;
+  ev_.evaluate(P_, r);
+  initial_profile_ = surfaceProfile(P_, ev_.neighbourCounts(), profileOptions());
+  t_ = 0.0;
+  steps_ = 0;
+}
+
+void Simulation::strike() {
+  if (scene_.projectile.present) buildProjectile(scene_, materials_[kProjectileMaterial], P_);
+  impact_energy_ = 0.0;
+  for (size_t i = 0; i < P_.size(); ++i)
+    if (P_.body[i] == kProjectile) impact_energy_ += 0.5 * P_.mass[i] * P_.v[i].squaredNorm();
+  wall_internal0_ = 0.0;
+  for (size_t i = 0; i < P_.size(); ++i)
+    if (P_.fixed[i]) wall_internal0_ += P_.mass[i] * P_.u[i];
+  t_ = 0.0;
+  steps_ = 0;
+  energy_.clear();
+  recordEnergy();
+}
+
+void Simulation::recordEnergy() { energy_.push_back(energyBudget(P_, scene_.gravity, t_, wall_internal0_)); }
+
+double Simulation::step(double dt_max) {
+  const double dt = integ_.step(P_, ev_, dt_max);
+  t_ += dt;
+  ++steps_;
+  watch_.dt_min = std::min(watch_.dt_min, dt);
+  watch_.dt_max = std::max(watch_.dt_max, dt);
+  const Rates& r = integ_.lastRates();
+  double vmax = 0.0, amax = 0.0;
+  bool finite = true;
+  for (size_t i = 0; i < P_.size(); ++i) {
+    if (!std::isfinite(P_.x[i].squaredNorm() + P_.v[i].squaredNorm() + P_.rho[i])) finite = false;
+    if (P_.body[i] != kTarget || P_.fixed[i]) continue;
+    vmax = std::max(vmax, P_.v[i].norm());
+    amax = std::max(amax, r.dv[i].norm());  // net acceleration, gravity included
+  }
+  watch_.max_speed_target = std::max(watch_.max_speed_target, vmax);
+  watch_.max_accel_target = std::max(watch_.max_accel_target, amax);
+  if (!finite) {
+    watch_.finite = false;
+    throw std::runtime_error("non-finite particle state at t = " + std::to_string(t_) + " s (step " +
+                             std::to_string(steps_) + ")");
+  }
+  if (!(dt > 0.0) || dt < 1e-14) throw std::runtime_error("time step collapsed to " + std::to_string(dt) + " s");
+  return dt;
+}
+
+void Simulation::runUntil(double t_end, bool progress) {
+  Progress bar("crater", progress && isatty(2));
+  const double interval = scene_.run.energy_interval > 0 ? scene_.run.energy_interval : t_end / 500.0;
+  double next_energy = energy_.empty() ? 0.0 : energy_.back().t + interval;
+  while (t_ < t_end * (1.0 - 1e-12)) {
+    step(t_end - t_);
+    if (t_ >= next_energy) {
+      recordEnergy();
+      next_energy += interval;
+    }
+    bar.update(t_, t_end, steps_);
+  }
+  if (energy_.empty() || energy_.back().t < t_) recordEnergy();
+}
+
+double Simulation::energyError() const {
+  if (energy_.empty() || impact_energy_ <= 0.0) return 0.0;
+  const double e0 = energy_.front().total();
+  double err = 0.0;
+  for (const auto& e : energy_) err = std::max(err, std::abs(e.total() - e0));
+  return err / impact_energy_;
+}
+
+ProfileOptions Simulation::profileOptions() const {
+  ProfileOptions o;
+  o.bin = scene_.h;
+  o.r_max = scene_.target.radius;
+  // A particle with fewer than a quarter of a bulk particle's neighbours is airborne.
+  const double rc = scene_.support;
+  const double bulk = scene_.geometry == Geometry::RZ ? M_PI * rc * rc : 4.0 / 3.0 * M_PI * rc * rc * rc;
+  o.min_neighbours = int(0.25 * bulk);
+  o.max_gap = 2.0 * scene_.h;
+  return o;
+}
+
+CraterMetrics Simulation::crater(SurfaceProfile* final_profile) {
+  Rates r;
+  ev_.evaluate(P_, r);
+  SurfaceProfile fin = surfaceProfile(P_, ev_.neighbourCounts(), profileOptions());
+  CraterMetrics m = measureCrater(initial_profile_, fin);
+  if (final_profile) *final_profile = fin;
+  return m;
+}
+
+nlohmann::json Simulation::run(const RunOptions& o) {
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::filesystem::create_directories(o.out_dir);
+  prepareTarget();
+  const double settle_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  strike();
+  resetWatch();
+
+  const int nsnap = scene_.run.snapshots;
+  EosState eos;
+  auto snapshot = [&](int k) {
+    ev_.computeEos(P_, eos);
+    char name[64];
+    std::snprintf(name, sizeof name, "snapshot_%05d.vtu", k);
+    writeVtu((std::filesystem::path(o.out_dir) / name).string(), P_, eos, t_);
+  };
+  const double t_end = scene_.run.end_time;
+  if (nsnap > 0) {
+    snapshot(0);
+    for (int k = 1; k <= nsnap; ++k) {
+      runUntil(t_end * k / nsnap, o.progress);
+      snapshot(k);
+    }
+  } else {
+    runUntil(t_end, o.progress);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  SurfaceProfile fin;
+  const CraterMetrics cm = crater(&fin);
+
+  // ---- outputs ----
+  std::ostringstream prof;
+  prof << "r_m,z_surface_m,z_initial_m\n";
+  prof.precision(9);
+  for (size_t b = 0; b < fin.r.size(); ++b)
+    prof << fin.r[b] << ',' << fin.z[b] << ',' << (b < initial_profile_.z.size() ? initial_profile_.z[b] : NAN) << '\n';
+  writeFileAtomic((std::filesystem::path(o.out_dir) / "profile.csv").string(), prof.str());
+  std::ostringstream en;
+  en.precision(12);
+  en << "t_s,kinetic_J,internal_J,gravitational_J,boundary_work_J,total_J\n";
+  for (const auto& e : energy_)
+    en << e.t << ',' << e.kinetic << ',' << e.internal << ',' << e.gravitational << ',' << e.boundary_work << ','
+       << e.total() << '\n';
+  writeFileAtomic((std::filesystem::path(o.out_dir) / "energy.csv").string(), en.str());
+
+  size_t moving = 0, fixed = 0, proj = 0;
+  for (size_t i = 0; i < P_.size(); ++i) {
+    if (P_.fixed[i]) ++fixed; else ++moving;
+    if (P_.body[i] == kProjectile) ++proj;
+  }
+  nlohmann::json res;
+  res["engine"] = {{"version", kVersion}, {"commit", kCommit}};
+  res["scene"] = scene_.resolved();
+  res["crater"] = {{"rim_radius_m", cm.rim_radius}, {"depth_m", cm.depth}, {"rim_height_m", cm.rim_height},
+                   {"floor_m", cm.floor_z}, {"rim_found", cm.found}};
+  res["projectile"] = {{"mass_kg", projectileMass()}, {"particles", proj}, {"impact_energy_J", impact_energy_}};
+  res["run"] = {{"particles", P_.size()},
+                {"moving_particles", moving},
+                {"wall_particles", fixed},
+                {"steps", steps_},
+                {"wall_s", wall},
+                {"settle_wall_s", settle_wall},
+                {"settle_time_s", settle_time_},
+                {"t_end_s", t_},
+                {"stop_reason", "end_time"},
+                {"energy_error", energyError()},
+                {"dt_min_s", watch_.dt_min},
+                {"dt_max_s", watch_.dt_max},
+                {"max_target_speed_m_s", watch_.max_speed_target},
+                {"threads", omp_get_max_threads()},
+                {"particle_updates_per_s", wall > 0 ? double(P_.size()) * steps_ / (wall - settle_wall) : 0.0}};
+  writeFileAtomic((std::filesystem::path(o.out_dir) / "result.json").string(), res.dump(2) + "\n");
+  return res;
+}
+
+}  // namespace crater

@@ -1,0 +1,86 @@
+#pragma once
+/// @file simulation.hpp
+/// @brief One impact simulation from a scene: build, settle, strike, run, measure, write.
+#include <string>
+#include <vector>
+#include <nlohmann/json.hpp>
+
+#include "crater_profile.hpp"
+#include "energy.hpp"
+#include "integrator.hpp"
+#include "rates.hpp"
+#include "scene.hpp"
+
+namespace crater {
+
+struct RunOptions {
+  std::string out_dir;    ///< where result.json, profile.csv, energy.csv go
+  int threads = 0;        ///< 0: OpenMP default
+  bool progress = true;   ///< progress line when stderr is a terminal
+};
+
+/// Extremes over the run, for stability checks.
+struct RunWatch {
+  double max_speed_target = 0.0;  ///< over moving target particles [m/s]
+  double max_accel_target = 0.0;  ///< [m/s^2]
+  double dt_min = 1e30, dt_max = 0.0;
+  bool finite = true;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(Scene scene);
+
+  /// Build the target in its lithostatic state and let it settle under gravity with damping
+  /// (MODEL.md 5), then zero velocities and internal energy. Settle time and damping rate are
+  /// automatic unless the scene gives run.settle_time.
+  void prepareTarget();
+  /// Add the projectile (if the scene has one) and start the clock at t = 0.
+  void strike();
+  /// One predictor-corrector step, at most dt_max long; updates the watch and the clock.
+  double step(double dt_max);
+  /// Run from the current time to `t_end`, recording the energy budget.
+  void runUntil(double t_end, bool progress);
+  /// The whole pipeline; writes the outputs and returns result.json's content.
+  nlohmann::json run(const RunOptions& o);
+
+  /// Crater of the current state.
+  CraterMetrics crater(SurfaceProfile* final_profile = nullptr);
+
+  const Scene& scene() const { return scene_; }
+  Particles& particles() { return P_; }
+  RateEvaluator& evaluator() { return ev_; }
+  const RunWatch& watch() const { return watch_; }
+  const std::vector<EnergyBudget>& energyLog() const { return energy_; }
+  double time() const { return t_; }
+  long steps() const { return steps_; }
+  double settleTime() const { return settle_time_; }
+  double impactEnergy() const { return impact_energy_; }
+  double projectileMass() const;
+  /// Max |E(t) - E(0)| / impact kinetic energy over the recorded budget.
+  double energyError() const;
+  void resetWatch() { watch_ = RunWatch{}; }
+
+ private:
+  Scene scene_;
+  std::vector<Material> materials_;
+  SolverConfig cfg_;
+  RateEvaluator ev_;
+  Integrator integ_;
+  Particles P_;
+  double t_ = 0.0;
+  long steps_ = 0;
+  double settle_time_ = 0.0;
+  double impact_energy_ = 0.0;
+  double wall_internal0_ = 0.0;
+  RunWatch watch_;
+  std::vector<EnergyBudget> energy_;
+  SurfaceProfile initial_profile_;
+  ProfileOptions profileOptions() const;
+  void recordEnergy();
+};
+
+/// Write text to `file` atomically (temporary name in the same folder, then rename).
+void writeFileAtomic(const std::string& file, const std::string& text);
+
+}  // namespace crater

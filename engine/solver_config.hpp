@@ -1,0 +1,34 @@
+#pragma once
+/// @file solver_config.hpp
+/// @brief Numerical settings shared by the rate evaluation and the integrator.
+#include <vector>
+
+#include "scene.hpp"
+
+namespace crater {
+
+/// A boundary handled by ghost copies of the particles near it.
+struct GhostRule {
+  enum Kind { Mirror, Periodic } kind = Mirror;
+  int axis = 0;            ///< 0: x, 1: y
+  double lo = 0.0, hi = 0.0;  ///< periodic interval [lo, hi); a mirror plane sits at lo
+};
+
+struct SolverConfig {
+  Geometry geometry = Geometry::ThreeD;
+  double h = 0.005;
+  double support = 2.0;
+  double gravity = 9.8;
+  double alpha = 1.0, beta = 2.0;   ///< Monaghan viscosity
+  double cfl = 0.5;
+  bool kernel_correction = true;    ///< corrected gradient L grad W in the stress rate (MODEL.md 1)
+  double c_floor = 0.0;             ///< sound-speed floor for the time step (MODEL.md 3)
+  double damping_rate = 0.0;        ///< velocity damping [1/s], only while settling
+  std::vector<GhostRule> ghosts;
+
+  int dim() const { return geometry == Geometry::RZ ? 2 : 3; }
+  /// 1/r is regularised below this radius in the r-z hoop terms.
+  double axisRadius() const { return 0.25 * h; }
+};
+
+}  // namespace crater

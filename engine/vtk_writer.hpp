@@ -1,0 +1,13 @@
+#pragma once
+/// @file vtk_writer.hpp
+/// @brief Particle snapshots as VTK XML unstructured grids (.vtu), which ParaView opens.
+#include <string>
+
+#include "particles.hpp"
+#include "rates.hpp"
+
+namespace crater {
+
+void writeVtu(const std::string& file, const Particles& P, const EosState& eos, double t);
+
+}  // namespace crater

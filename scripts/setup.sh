@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Install craterlab's build and run dependencies from Debian's packages (idempotent).
+set -euo pipefail
+pkgs=(build-essential cmake libeigen3-dev nlohmann-json3-dev libcli11-dev libsqlite3-dev
+      sqlite3 libgtest-dev python3-matplotlib)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi

@@ -1,0 +1,6 @@
+#!/usr/bin/env bash
+# One command: install dependencies, build, run the whole test suite.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/build.sh
+cd build && ctest --output-on-failure -j 2 "$@"

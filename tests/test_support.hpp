@@ -1,0 +1,25 @@
+#pragma once
+// Shared helpers for the tests: scenes from JSON text, small lattices.
+#include <nlohmann/json.hpp>
+
+#include "scene.hpp"
+
+namespace crater::testutil {
+
+/// The 3d quartz scene of the issue (100 m/s polycarbonate cylinder), scaled down.
+inline nlohmann::json smallImpactScene(double radius = 0.06, double h = 0.005, double end_time = 0.005) {
+  return nlohmann::json::parse(R"({
+    "geometry": "3d",
+    "target": { "shape": "hemisphere", "radius": 0.06, "shell": 0.005,
+                "material": "quartz", "porosity": 0.4, "poisson": 0.25 },
+    "projectile": { "shape": "cylinder", "radius": 0.005, "height": 0.01,
+                    "material": "polycarbonate", "speed": 100.0, "angle_deg": 90 },
+    "resolution": { "h": 0.005, "support": 2.0 },
+    "gravity": 9.8,
+    "run": { "end_time": 0.005 } })")
+      .patch(nlohmann::json::array({{{"op", "replace"}, {"path", "/target/radius"}, {"value", radius}},
+                                    {{"op", "replace"}, {"path", "/resolution/h"}, {"value", h}},
+                                    {{"op", "replace"}, {"path", "/run/end_time"}, {"value", end_time}}}));
+}
+
+}  // namespace crater::testutil
