@@ -42,8 +42,12 @@ int runScene(const RunArgs& a) {
 
 int soundSpeed(const SoundArgs& a) {
   const MaterialLibrary lib = MaterialLibrary::builtin();
-  ObjectReader check(nlohmann::json{{"porosity", a.porosity}, {"poisson", a.poisson}, {"pressure", a.pressure}}, "");
-  check.number("porosity", 0.0, 1.0, true);
+  nlohmann::json given = nlohmann::json::object();
+  given["porosity"] = a.porosity;
+  given["poisson"] = a.poisson;
+  given["pressure"] = a.pressure;
+  ObjectReader check(given, "");
+  check.number("porosity", 0.0, 1.0, true);  // error names --porosity via the field
   check.number("poisson", -1.0, 0.5, true, true);
   check.number("pressure", 0.0, 1e12);
   const Material m = lib.resolve(a.material, a.porosity, a.poisson, "--material");

@@ -279,7 +279,10 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
       // Stable step: Courant with |div v|, viscosity, force (MODEL.md 1; Monaghan 1989).
       const double cs = eos_.c_signal[i];
       double dt_i = cfg_.cfl * h / (cs + h * std::abs(div));
-      dt_i = std::min(dt_i, cfg_.cfl * h / (cs + 0.6 * (alpha * cs + beta * mu_max)));
+      // Viscous limit (Monaghan 1989 terms) beside, not on top of, the Courant signal speed, so
+      // that at rest the Courant step of MODEL.md governs.
+      const double visc = 0.6 * (alpha * cs + beta * mu_max);
+      if (visc > 0.0) dt_i = std::min(dt_i, cfg_.cfl * h / visc);
       const double an = acc.norm();
       if (!P.fixed[i] && an > 0.0) dt_i = std::min(dt_i, 0.25 * std::sqrt(h / an));
       (void)mat;

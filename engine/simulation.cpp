@@ -103,7 +103,7 @@ double Simulation::step(double dt_max) {
   const double dt = integ_.step(P_, ev_, dt_max);
   t_ += dt;
   ++steps_;
-  watch_.dt_min = std::min(watch_.dt_min, dt);
+  if (dt < dt_max) watch_.dt_min = std::min(watch_.dt_min, dt);  // a step cut to land on an output time is not a collapse
   watch_.dt_max = std::max(watch_.dt_max, dt);
   const Rates& r = integ_.lastRates();
   double vmax = 0.0, amax = 0.0;

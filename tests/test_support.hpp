@@ -23,3 +23,31 @@ inline nlohmann::json smallImpactScene(double radius = 0.06, double h = 0.005, d
 }
 
 }  // namespace crater::testutil
+
+#include "particles.hpp"
+#include "rates.hpp"
+
+namespace crater::testutil {
+
+/// A cubic lattice block of nx * ny * nz particles of spacing h, lower corner at `origin`.
+inline void addBlock(Particles& P, int nx, int ny, int nz, double h, const Vec3& origin, double rho,
+                     const Vec3& vel, uint8_t material, Body body = kTarget) {
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        P.add(origin + h * Vec3(i + 0.5, j + 0.5, k + 0.5), vel, rho, rho * h * h * h, material, false, body);
+}
+
+inline Material polycarbonate() { return MaterialLibrary::builtin().resolve("polycarbonate", "test"); }
+inline Material quartz(double phi = 0.4, double nu = 0.25) {
+  return MaterialLibrary::builtin().resolve("quartz", phi, nu, "test");
+}
+
+inline SolverConfig plainConfig(double h, double gravity = 0.0) {
+  SolverConfig c;
+  c.h = h;
+  c.gravity = gravity;
+  return c;
+}
+
+}  // namespace crater::testutil

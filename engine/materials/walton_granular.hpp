@@ -30,18 +30,19 @@ struct WaltonGranular {
   }
 
   /// @brief Pressure of the granular law, P(rho) [Pa]; zero for rho <= rho_0 (no tension).
+  /// (rho/rho_0)^(2/3) - 1 is formed as expm1((2/3) log1p(delta)): near rho_0 (the free surface)
+  /// the plain difference would lose most of its digits.
   double pressure(double rho) const {
-    const double x = rho / rho0();
-    if (x <= 1.0) return 0.0;
-    const double a = std::cbrt(x * x) - 1.0;
+    const double delta = (rho - rho0()) / rho0();
+    if (delta <= 0.0) return 0.0;
+    const double a = std::expm1(std::log1p(delta) * (2.0 / 3.0));
     return p_scale() * a * std::sqrt(a);
   }
   /// @brief Inverse law: the density at pressure P >= 0 [kg/m^3].
   double density(double P) const {
     if (P <= 0.0) return rho0();
     const double a = std::cbrt((P / p_scale()) * (P / p_scale()));   // (P/C)^(2/3)
-    const double b = a + 1.0;
-    return rho0() * b * std::sqrt(b);
+    return rho0() * std::exp(1.5 * std::log1p(a));
   }
   /// @brief Effective bulk modulus K_eff(P) [Pa]; the porosity follows the current density,
   /// phi = 1 - rho/rho_s, so that rho dP/drho = K_eff(P(rho)) holds exactly.

@@ -1,0 +1,86 @@
+// Unit: momentum conservation in a gravity-free, boundary-free collision, and bit-identical
+// particle states for 1 and 2 threads.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstring>
+
+#include "integrator.hpp"
+#include "simulation.hpp"
+#include "test_support.hpp"
+
+using namespace crater;
+
+namespace {
+/// A polycarbonate block striking a pre-compressed quartz block, no gravity, no walls.
+Particles collisionSetup(const Material& sand) {
+  Particles P;
+  const double h = 0.002;
+  const double rho_s = sand.granular.density(1e5);
+  testutil::addBlock(P, 10, 10, 6, h, Vec3(0, 0, -6 * h), rho_s, Vec3::Zero(), 0, kTarget);
+  testutil::addBlock(P, 4, 4, 4, h, Vec3(3 * h, 3 * h, 0.0), 1200.0, Vec3(10.0, 5.0, -150.0), 1, kProjectile);
+  return P;
+}
+
+Vec3 momentum(const Particles& P) {
+  Vec3 m = Vec3::Zero();
+  for (size_t i = 0; i < P.size(); ++i) m += P.mass[i] * P.v[i];
+  return m;
+}
+}  // namespace
+
+TEST(Conservation, MomentumToRoundOffInAFreeCollision) {
+  const Material sand = testutil::quartz();
+  Particles P = collisionSetup(sand);
+  RateEvaluator ev(testutil::plainConfig(0.002), {sand, testutil::polycarbonate()});
+  Integrator integ;
+  const Vec3 p0 = momentum(P);
+  double scale = 0.0;  // sum of |m v|: the round-off scale
+  for (size_t i = 0; i < P.size(); ++i) scale += P.mass[i] * P.v[i].norm();
+  double t = 0.0;
+  for (int s = 0; s < 300; ++s) t += integ.step(P, ev, 1.0);
+  const Vec3 p1 = momentum(P);
+  double moved = 0.0;
+  for (size_t i = 0; i < P.size(); ++i) if (P.body[i] == kTarget) moved = std::max(moved, P.v[i].norm());
+  EXPECT_GT(moved, 1.0);  // the collision really happened
+  EXPECT_LT((p1 - p0).norm(), 1e-13 * scale) << "after " << t << " s";
+}
+
+namespace {
+template <class Run>
+void expectThreadIndependent(Run run) {
+  omp_set_num_threads(1);
+  const Particles a = run();
+  omp_set_num_threads(2);
+  const Particles b = run();
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(std::memcmp(a.x.data(), b.x.data(), a.size() * sizeof(Vec3)), 0);
+  EXPECT_EQ(std::memcmp(a.v.data(), b.v.data(), a.size() * sizeof(Vec3)), 0);
+  EXPECT_EQ(std::memcmp(a.rho.data(), b.rho.data(), a.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(a.u.data(), b.u.data(), a.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(a.S.data(), b.S.data(), a.size() * sizeof(Mat3)), 0);
+}
+}  // namespace
+
+TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
+  expectThreadIndependent([] {
+    const Material sand = testutil::quartz();
+    Particles P = collisionSetup(sand);
+    RateEvaluator ev(testutil::plainConfig(0.002), {sand, testutil::polycarbonate()});
+    Integrator integ;
+    for (int s = 0; s < 100; ++s) integ.step(P, ev, 1.0);
+    return P;
+  });
+}
+
+TEST(Determinism, ImpactSceneWithWallsGravityAndSettlingIsThreadIndependent) {
+  expectThreadIndependent([] {
+    auto j = testutil::smallImpactScene(0.05, 0.005, 0.0005);
+    j["run"]["settle_time"] = 0.0005;
+    Simulation sim(parseScene(j));
+    sim.prepareTarget();
+    sim.strike();
+    sim.runUntil(0.0003, false);
+    return sim.particles();
+  });
+}

@@ -1,0 +1,58 @@
+// Behaviour + physics: `crater run` of the 3d quartz scene of issue 2 (100 m/s polycarbonate
+// cylinder, target radius 6 cm, h = 0.5 cm, 5 ms) finishes, stays finite and closes its energy
+// budget within 2%; the outputs carry the documented fields.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+TEST(ImpactRun, QuartzScene3DClosesEnergyBudget) {
+  const auto out = std::filesystem::temp_directory_path() / ("crater_impact_" + std::to_string(::getpid()));
+  const std::string cmd = std::string(CRATER_BIN) + " run " + CRATERLAB_SOURCE_DIR +
+                          "/scenes/quick_quartz_3d.json --out " + out.string() + " --quiet --threads 2";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream in(out / "result.json");
+  const auto r = nlohmann::json::parse(in);
+  std::printf("quick_quartz_3d: R_rim %.4g m, d_c %.4g m, %zu particles, %ld steps, wall %.3g s, energy error %.3g%%\n",
+              r["crater"]["rim_radius_m"].get<double>(), r["crater"]["depth_m"].get<double>(),
+              r["run"]["particles"].get<size_t>(), r["run"]["steps"].get<long>(), r["run"]["wall_s"].get<double>(),
+              100 * r["run"]["energy_error"].get<double>());
+  EXPECT_LT(r["run"]["energy_error"].get<double>(), 0.02);
+  EXPECT_NEAR(r["run"]["t_end_s"].get<double>(), 0.005, 1e-12);
+  EXPECT_TRUE(r["crater"]["rim_found"].get<bool>());
+  const double R = r["crater"]["rim_radius_m"].get<double>();
+  EXPECT_GT(R, 0.01);   // a crater wider than the projectile ...
+  EXPECT_LT(R, 0.05);   // ... and inside the container
+  for (const char* f : {"steps", "wall_s", "particles", "energy_error"}) EXPECT_TRUE(r["run"].contains(f)) << f;
+  // energy.csv: finite rows, total column consistent.
+  std::ifstream e(out / "energy.csv");
+  std::string line;
+  std::getline(e, line);
+  EXPECT_EQ(line, "t_s,kinetic_J,internal_J,gravitational_J,boundary_work_J,total_J");
+  int rows = 0;
+  while (std::getline(e, line)) {
+    double v[6];
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", v, v + 1, v + 2, v + 3, v + 4, v + 5), 6);
+    for (double x : v) EXPECT_TRUE(std::isfinite(x));
+    EXPECT_NEAR(v[1] + v[2] + v[3] + v[4], v[5], 1e-9 * std::abs(v[5]) + 1e-12);
+    ++rows;
+  }
+  EXPECT_GT(rows, 100);
+  EXPECT_TRUE(std::filesystem::exists(out / "profile.csv"));
+  std::filesystem::remove_all(out);
+}
+
+TEST(CraterCli, SoundSpeedMatchesTheGranularLaw) {
+  const std::string cmd = std::string(CRATER_BIN) + " sound-speed --material quartz --pressure 1e5 --json";
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[1024] = {0};
+  ASSERT_TRUE(fgets(buf, sizeof buf, p));
+  ASSERT_EQ(pclose(p), 0);
+  const auto j = nlohmann::json::parse(buf);
+  // V_p^2 rho = K + 4/3 G = (1 + 0.8) K at nu_t = 0.25; K = rho dP/drho.
+  EXPECT_NEAR(j["vp_m_s"].get<double>() / j["vs_m_s"].get<double>(), std::sqrt(1.8 / 0.6), 1e-9);
+  EXPECT_GT(j["vp_m_s"].get<double>(), 300.0);
+  EXPECT_LT(j["vp_m_s"].get<double>(), 1000.0);
+}

@@ -1,0 +1,87 @@
+// Behaviour: bad scene files give a one-line error naming the field, and a non-zero exit.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct Outcome {
+  int status;
+  std::string output;
+};
+
+Outcome runCrater(const std::string& scene_text, const std::string& extra = "") {
+  const auto dir = std::filesystem::temp_directory_path() / ("crater_bad_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "scene.json";
+  std::ofstream(file) << scene_text;
+  const std::string cmd = std::string(CRATER_BIN) + " run " + file.string() + " --out " + (dir / "out").string() +
+                          " --quiet " + extra + " 2>&1";
+  Outcome o{0, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 512> buf{};
+  while (fgets(buf.data(), buf.size(), p)) o.output += buf.data();
+  const int st = pclose(p);
+  o.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "result.json")) << "a result was written for a bad scene";
+  std::filesystem::remove_all(dir);
+  return o;
+}
+
+const char* kGood = R"({ "geometry": "3d",
+  "target": { "shape": "hemisphere", "radius": 0.06, "shell": 0.005, "material": "quartz",
+              "porosity": 0.4, "poisson": 0.25 },
+  "projectile": { "shape": "cylinder", "radius": 0.005, "height": 0.01, "material": "polycarbonate",
+                  "speed": 100.0, "angle_deg": 90 },
+  "resolution": { "h": 0.005, "support": 2.0 }, "gravity": 9.8, "run": { "end_time": 0.3 } })";
+
+std::string replaced(const std::string& from, const std::string& to) {
+  std::string s = kGood;
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+struct BadCase {
+  const char* name;
+  std::string scene;
+  const char* field;   // must appear in the message
+  std::string extra = "";
+};
+
+}  // namespace
+
+TEST(SceneErrors, EachKindGivesOneLineNamingTheFieldAndNonZeroExit) {
+  const std::vector<BadCase> cases = {
+      {"syntax error", replaced("\"gravity\": 9.8,", "\"gravity\": 9.8"), "syntax error"},
+      {"porosity above 1", replaced("\"porosity\": 0.4", "\"porosity\": 1.2"), "target.porosity"},
+      {"porosity exactly 1", replaced("\"porosity\": 0.4", "\"porosity\": 1.0"), "target.porosity"},
+      {"negative speed", replaced("\"speed\": 100.0", "\"speed\": -5"), "projectile.speed"},
+      {"unknown material", replaced("\"material\": \"quartz\"", "\"material\": \"cheese\""), "target.material"},
+      {"unknown key", replaced("\"shell\": 0.005,", "\"shel\": 0.005,"), "target.shel"},
+      {"wrong type", replaced("\"radius\": 0.06", "\"radius\": [1]"), "target.radius"},
+      {"unknown shape", replaced("\"hemisphere\"", "\"donut\""), "target.shape"},
+      {"unknown geometry", replaced("\"3d\"", "\"2d\""), "geometry"},
+      {"poisson out of range", replaced("\"poisson\": 0.25", "\"poisson\": 0.5"), "target.poisson"},
+      {"zero h", replaced("\"h\": 0.005", "\"h\": 0"), "resolution.h"},
+      {"support out of range", replaced("\"support\": 2.0", "\"support\": 9"), "resolution.support"},
+      {"target too small for h", replaced("\"radius\": 0.06", "\"radius\": 0.01"), "resolution.h"},
+      {"missing resolution", replaced("\"resolution\": { \"h\": 0.005, \"support\": 2.0 },", ""), "resolution"},
+      {"elastic target", replaced("\"material\": \"quartz\"", "\"material\": \"polycarbonate\""), "target.material"},
+      {"negative end time", replaced("\"end_time\": 0.3", "\"end_time\": -1"), "run.end_time"},
+      {"bad override", kGood, "target.porosity", "--set target.porosity=-0.1"},
+      {"projectile thinner than h", replaced("\"radius\": 0.005", "\"radius\": 0.001"), "projectile.radius"},
+  };
+  for (const auto& c : cases) {
+    const Outcome o = runCrater(c.scene, c.extra);
+    EXPECT_NE(o.status, 0) << c.name;
+    EXPECT_NE(o.output.find(c.field), std::string::npos) << c.name << ": " << o.output;
+    // One line: a single newline, at the end.
+    EXPECT_EQ(std::count(o.output.begin(), o.output.end(), '\n'), 1) << c.name << ": " << o.output;
+  }
+}
