@@ -86,3 +86,4 @@ TEST(PWave, DefaultCutoffSlowsTheWaveAsItsGradientMomentPredicts) {
               predicted);
   EXPECT_NEAR(c / vp, predicted, 0.03);
 }
+

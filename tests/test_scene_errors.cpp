@@ -67,6 +67,7 @@ TEST(SceneErrors, EachKindGivesOneLineNamingTheFieldAndNonZeroExit) {
       {"wrong type", replaced("\"radius\": 0.06", "\"radius\": [1]"), "target.radius"},
       {"unknown shape", replaced("\"hemisphere\"", "\"donut\""), "target.shape"},
       {"unknown geometry", replaced("\"3d\"", "\"2d\""), "geometry"},
+      {"unvalidated rz geometry", replaced("\"3d\"", "\"rz\""), "geometry"},
       {"poisson out of range", replaced("\"poisson\": 0.25", "\"poisson\": 0.5"), "target.poisson"},
       {"zero h", replaced("\"h\": 0.005", "\"h\": 0"), "resolution.h"},
       {"support out of range", replaced("\"support\": 2.0", "\"support\": 9"), "resolution.support"},
