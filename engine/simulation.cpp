@@ -241,7 +241,7 @@ nlohmann::json Simulation::run(const RunOptions& o) {
                 {"dt_max_s", watch_.dt_max},
                 {"max_target_speed_m_s", watch_.max_speed_target},
                 {"threads", omp_get_max_threads()},
-                {"particle_updates_per_s", wall > 0 ? double(P_.size()) * steps_ / (wall - settle_wall) : 0.0}};
+                {"particle_steps_per_s", wall > settle_wall ? double(P_.size()) * steps_ / (wall - settle_wall) : 0.0}};
   writeFileAtomic((std::filesystem::path(o.out_dir) / "result.json").string(), res.dump(2) + "\n");
   return res;
 }
