@@ -231,7 +231,6 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
       neighbours_[i] = count;
 
       // ---- per-particle terms ----
-      const Material& mat = materials_[P.material[i]];
       const double rho = a.rho;
       double hoop = 0.0;
       if (rz) hoop = a.vx / std::max(a.x, cfg_.axisRadius());  // eps_tt = v_r / r
@@ -285,7 +284,6 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
       if (visc > 0.0) dt_i = std::min(dt_i, cfg_.cfl * h / visc);
       const double an = acc.norm();
       if (!P.fixed[i] && an > 0.0) dt_i = std::min(dt_i, 0.25 * std::sqrt(h / an));
-      (void)mat;
       dt_min = std::min(dt_min, dt_i);
     }
   }

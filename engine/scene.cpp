@@ -143,7 +143,6 @@ Scene parseScene(const nlohmann::json& j) {
   if (tm.kind != MaterialKind::Granular)
     throw SceneError("target.material = \"" + T.material + "\" is not a granular material");
   if (s.projectile.present) s.projectileMaterial();
-  (void)shapeName;
   return s;
 }
 
