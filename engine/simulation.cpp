@@ -121,7 +121,7 @@ double Simulation::step(double dt_max) {
     throw std::runtime_error("non-finite particle state at t = " + std::to_string(t_) + " s (step " +
                              std::to_string(steps_) + ")");
   }
-  if (!(dt > 0.0) || dt < 1e-14) throw std::runtime_error("time step collapsed to " + std::to_string(dt) + " s");
+  if (!(dt > 0.0) || (dt < dt_max && dt < 1e-14)) throw std::runtime_error("time step collapsed to " + std::to_string(dt) + " s");
   return dt;
 }
 
