@@ -15,13 +15,7 @@ SurfaceProfile surfaceProfile(const Particles& P, const std::vector<int>& neighb
     if (P.body[i] != kTarget || P.fixed[i]) continue;
     if (neighbours[i] < o.min_neighbours) continue;  // isolated: airborne
     const Vec3& x = P.x[i];
-    double r;
-    switch (o.direction) {
-      case 1: if (x.x() < 0 || std::abs(x.y()) > o.band) continue; r = x.x(); break;
-      case -1: if (x.x() > 0 || std::abs(x.y()) > o.band) continue; r = -x.x(); break;
-      case 2: if (std::abs(x.x()) > o.band) continue; r = std::abs(x.y()); break;
-      default: r = std::hypot(x.x(), x.y());
-    }
+    const double r = std::hypot(x.x(), x.y());  // horizontal distance from the impact axis
     const size_t b = size_t(r / o.bin);
     if (b < nb) col[b].push_back(x.z());
   }

@@ -27,9 +27,6 @@ struct ProfileOptions {
   double r_max = 0.0;          ///< profile extent
   int min_neighbours = 0;      ///< fewer neighbours: airborne
   double max_gap = 0.0;        ///< a particle above a vertical gap larger than this is airborne
-  /// Only particles with |y| <= band (3d) along a direction; <= 0: all azimuths.
-  double band = 0.0;
-  int direction = 0;           ///< 0: all azimuths; 1: +x; -1: -x; 2: +y
 };
 
 /// The surface of the target (non-fixed target particles) as a function of horizontal distance.

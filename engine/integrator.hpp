@@ -12,8 +12,6 @@ class Integrator {
   double step(Particles& P, RateEvaluator& ev, double dt_max);
   /// The rates of the corrector stage of the last step (for diagnostics).
   const Rates& lastRates() const { return r1_; }
-  /// The rates at the start of the last step.
-  const Rates& startRates() const { return r0_; }
 
   /// Radial return of the deviatoric stress of every particle, at its current density.
   static void applyYield(Particles& P, const std::vector<Material>& mats);

@@ -47,7 +47,7 @@ int soundSpeed(const SoundArgs& a) {
   given["poisson"] = a.poisson;
   given["pressure"] = a.pressure;
   ObjectReader check(given, "");
-  check.number("porosity", 0.0, 1.0, true);  // error names --porosity via the field
+  check.number("porosity", 0.0, 1.0, true);
   check.number("poisson", -1.0, 0.5, true, true);
   check.number("pressure", 0.0, 1e12);
   const Material m = lib.resolve(a.material, a.porosity, a.poisson, "--material");

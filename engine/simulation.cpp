@@ -117,7 +117,6 @@ double Simulation::step(double dt_max) {
   watch_.max_speed_target = std::max(watch_.max_speed_target, vmax);
   watch_.max_accel_target = std::max(watch_.max_accel_target, amax);
   if (!finite) {
-    watch_.finite = false;
     throw std::runtime_error("non-finite particle state at t = " + std::to_string(t_) + " s (step " +
                              std::to_string(steps_) + ")");
   }

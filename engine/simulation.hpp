@@ -24,7 +24,6 @@ struct RunWatch {
   double max_speed_target = 0.0;  ///< over moving target particles [m/s]
   double max_accel_target = 0.0;  ///< [m/s^2]
   double dt_min = 1e30, dt_max = 0.0;
-  bool finite = true;
 };
 
 class Simulation {
