@@ -1,7 +1,12 @@
 /// @file main.cpp
 /// @brief The `crater` command: run one scene, or print granular sound speeds.
 #include <CLI/CLI.hpp>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "config_reader.hpp"
@@ -16,6 +21,7 @@ struct RunArgs {
   int threads = 0;
   std::vector<std::string> set;
   bool quiet = false;
+  bool resume = false;
 };
 
 struct SoundArgs {
@@ -24,13 +30,36 @@ struct SoundArgs {
   bool json = false;
 };
 
+/// An exclusive lock on the output folder for the life of the process, so that two engines
+/// never write one run (a re-run driver, a resubmitted SLURM task). Released by the kernel
+/// when the process ends, however it ends.
+bool lockOutputFolder(const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const int fd = ::open((std::filesystem::path(dir) / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  return fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0;  // fd stays open on purpose
+}
+
 int runScene(const RunArgs& a) {
   Scene s = loadScene(a.scene, a.set);
+  if (!lockOutputFolder(a.out)) {
+    std::fprintf(stderr, "crater: error: --out %s: another crater run is using this folder\n", a.out.c_str());
+    return 3;
+  }
+  if (a.resume && std::filesystem::exists(std::filesystem::path(a.out) / "result.json")) {
+    if (!a.quiet) std::printf("%s: already finished (result.json present)\n", a.out.c_str());
+    return 0;
+  }
+  if (s.projectile.present && s.h >= s.projectile.radius)
+    std::fprintf(stderr,
+                 "crater: warning: resolution.h = %g m is not below projectile.radius = %g m: the crater radius does "
+                 "not converge at this resolution (MODEL.md 8)\n",
+                 s.h, s.projectile.radius);
   Simulation sim(std::move(s));
   RunOptions o;
   o.out_dir = a.out;
   o.threads = a.threads;
   o.progress = !a.quiet;
+  o.resume = a.resume;
   const auto res = sim.run(o);
   if (!a.quiet)
     std::printf("R_rim = %.4g m, d_c = %.4g m, %ld particles, %ld steps, %.3g s wall, energy error %.3g%%\n",
@@ -85,6 +114,8 @@ int main(int argc, char** argv) {
   run->add_option("--threads", ra.threads, "OpenMP threads (0: default)")->check(CLI::Range(0, 1024));
   run->add_option("--set", ra.set, "override a scene field: FIELD.PATH=VALUE (repeatable)");
   run->add_flag("--quiet", ra.quiet, "no progress line or summary");
+  run->add_flag("--resume", ra.resume,
+                "continue from OUT/checkpoint.bin if it belongs to this scene (bit-identical to an uninterrupted run)");
   SoundArgs sa;
   auto* snd = app.add_subcommand("sound-speed", "V_p and V_s of the granular law at a pressure");
   snd->add_option("--material", sa.material, "material name")->required();

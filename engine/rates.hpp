@@ -46,6 +46,9 @@ class RateEvaluator {
   /// Neighbour counts of the last evaluation (real particles, excluding self).
   const std::vector<int>& neighbourCounts() const { return neighbours_; }
   size_t ghostCount() const { return ghosts_.size(); }
+  /// Force a neighbour-list rebuild at the next evaluation (checkpoint boundaries: see
+  /// RunSpec::checkpoint_steps).
+  void invalidate() { x_ref_.clear(); }
   /// Neighbour-list rebuilds so far.
   long rebuilds() const { return rebuilds_; }
   /// Extra search radius of the neighbour list, in units of h: the list is rebuilt once any

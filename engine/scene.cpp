@@ -126,6 +126,7 @@ Scene parseScene(const nlohmann::json& j) {
     s.run.energy_interval = r.number("energy_interval", 0.0, 0.0, 1000.0);
     s.run.snapshots = static_cast<int>(r.integer("snapshots", 0, 0, 100000));
     s.run.auto_end = r.boolean("auto_end", false);
+    s.run.checkpoint_steps = static_cast<int>(r.integer("checkpoint_steps", 1000, 0, 100000000));
     r.finish();
   }
   root.finish();
@@ -172,7 +173,8 @@ nlohmann::json Scene::resolved() const {
   j["viscosity"] = {{"alpha", alpha}, {"beta", beta}};
   j["numerics"] = {{"kernel_correction", kernel_correction}};
   nlohmann::json r = {{"end_time", run.end_time}, {"cfl", run.cfl}, {"energy_interval", run.energy_interval},
-                      {"snapshots", run.snapshots}, {"auto_end", run.auto_end}};
+                      {"snapshots", run.snapshots}, {"auto_end", run.auto_end},
+                      {"checkpoint_steps", run.checkpoint_steps}};
   if (run.settle_time < 0) r["settle_time"] = "auto"; else r["settle_time"] = run.settle_time;
   j["run"] = r;
   if (source.contains("materials")) j["materials"] = source["materials"];

@@ -44,6 +44,10 @@ struct RunSpec {
   double energy_interval = 0.0; ///< 0: automatic (end_time / 500)
   int snapshots = 0;            ///< VTU snapshots over the run (0: none)
   bool auto_end = false;        ///< stop once the crater has stopped growing
+  /// Every this many steps the neighbour list is rebuilt and (in `crater run`) a checkpoint is
+  /// written. The rebuild happens whether or not a checkpoint is written, so a run resumed from
+  /// a checkpoint is bit-identical to an uninterrupted one (0: never).
+  int checkpoint_steps = 1000;
 };
 
 struct Scene {

@@ -52,8 +52,28 @@ Placement classify(const TargetSpec& T, double x, double y, double z) {
 
 }  // namespace
 
+bool outsideContainer(const TargetSpec& T, const Vec3& x) {
+  const double d = -x.z();
+  if (d <= 0.0) return false;  // above the surface: ejecta, not a leak
+  const double rh = std::hypot(x.x(), x.y());
+  const bool side_walls = T.walls == WallKind::Shell;
+  switch (T.shape) {
+    case TargetShape::Hemisphere:
+      return side_walls ? std::hypot(rh, d) > T.radius : d > T.radius;
+    case TargetShape::Cylinder:
+      return d > T.depth || (side_walls && rh > T.radius);
+    case TargetShape::Box:
+      return d > T.depth || (side_walls && !T.periodic &&
+                             (std::abs(x.x()) > 0.5 * T.size_x || std::abs(x.y()) > 0.5 * T.size_y));
+  }
+  return false;
+}
+
+double wallThickness(const Scene& s) { return std::max(s.target.shell, s.h); }
+
 void buildTarget(const Scene& s, const Material& m, Particles& P) {
-  const auto& T = s.target;
+  TargetSpec T = s.target;
+  T.shell = wallThickness(s);
   const double h = s.h;
   const bool rz = s.geometry == Geometry::RZ;
   const double half_x = T.shape == TargetShape::Box ? 0.5 * T.size_x : T.radius;
@@ -111,9 +131,26 @@ size_t buildProjectile(const Scene& s, const Material& m, Particles& P) {
         ++added;
       }
   }
-  if (added == 0)
-    throw SceneError("projectile.radius = " + std::to_string(pr.radius) + " is too small for h = " +
-                     std::to_string(h) + ": no lattice point falls inside the projectile");
+  if (added == 0) {
+    // The projectile is narrower than the lattice (h >= about 1.4 r_p; MODEL.md 8 says the crater
+    // does not converge there, and crater run warns). It is represented by the lattice points
+    // nearest its axis, layer by layer, sharing its nominal mass rho V, so that its momentum and
+    // energy are right even though its shape is not resolved.
+    const std::vector<double> near_x = rz || s.symmetry_x ? std::vector<double>{0.5 * h} : std::vector<double>{-0.5 * h, 0.5 * h};
+    const std::vector<double> near_y = rz ? std::vector<double>{0.0}
+                                          : (s.symmetry_y ? std::vector<double>{0.5 * h} : std::vector<double>{-0.5 * h, 0.5 * h});
+    long layers = 0;
+    for (long k = 0; (double(k) + 0.5) * h <= height + 1e-9 * h || k == 0; ++k) ++layers;
+    const double volume = pr.shape == "sphere" ? 4.0 / 3.0 * M_PI * std::pow(pr.radius, 3) : M_PI * pr.radius * pr.radius * height;
+    const double share = rz ? 1.0 : 1.0 / ((s.symmetry_x ? 2.0 : 1.0) * (s.symmetry_y ? 2.0 : 1.0));
+    const double mass = rho * volume * share / double(layers * long(near_x.size() * near_y.size()));
+    for (long k = 0; k < layers; ++k)
+      for (double y : near_y)
+        for (double x : near_x) {
+          P.add(Vec3(x, y, z0 + double(k) * h), vel, rho, mass, kProjectileMaterial, false, kProjectile);
+          ++added;
+        }
+  }
   return added;
 }
 

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "binary_io.hpp"
 #include "config_reader.hpp"
 #include "progress.hpp"
 #include "setup.hpp"
@@ -42,7 +43,19 @@ Simulation::Simulation(Scene scene)
     : scene_(std::move(scene)),
       materials_(runMaterials(scene_)),
       cfg_(solverConfigFor(scene_, materials_[kTargetMaterial])),
-      ev_(cfg_, materials_) {}
+      ev_(cfg_, materials_),
+      scene_key_(scene_.resolved().dump()) {}
+
+double Simulation::energyInterval() const {
+  return scene_.run.energy_interval > 0 ? scene_.run.energy_interval : scene_.run.end_time / 500.0;
+}
+
+long Simulation::escapedParticles() const {
+  long n = 0;
+  for (size_t i = 0; i < P_.size(); ++i)
+    if (P_.body[i] == kTarget && !P_.fixed[i] && outsideContainer(scene_.target, P_.x[i])) ++n;
+  return n;
+}
 
 double Simulation::projectileMass() const {
   double m = 0.0;
@@ -94,10 +107,16 @@ void Simulation::strike() {
   t_ = 0.0;
   steps_ = 0;
   energy_.clear();
+  next_energy_ = 0.0;
+  segment_ = 1;
   recordEnergy();
 }
 
-void Simulation::recordEnergy() { energy_.push_back(energyBudget(P_, scene_.gravity, t_, wall_internal0_)); }
+void Simulation::recordEnergy() {
+  energy_.push_back(energyBudget(P_, scene_.gravity, t_, wall_internal0_));
+  next_energy_ += energyInterval();
+  watch_.escaped_max = std::max(watch_.escaped_max, escapedParticles());
+}
 
 double Simulation::step(double dt_max) {
   const double dt = integ_.step(P_, ev_, dt_max);
@@ -126,17 +145,72 @@ double Simulation::step(double dt_max) {
 
 void Simulation::runUntil(double t_end, bool progress) {
   Progress bar("crater", progress && isatty(2));
-  const double interval = scene_.run.energy_interval > 0 ? scene_.run.energy_interval : t_end / 500.0;
-  double next_energy = energy_.empty() ? 0.0 : energy_.back().t + interval;
+  const long every = scene_.run.checkpoint_steps;
   while (t_ < t_end * (1.0 - 1e-12)) {
     step(t_end - t_);
-    if (t_ >= next_energy) {
-      recordEnergy();
-      next_energy += interval;
+    if (t_ >= next_energy_) recordEnergy();
+    if (every > 0 && steps_ % every == 0) {
+      ev_.invalidate();  // the same rebuild in resumed and uninterrupted runs
+      if (!checkpoint_file_.empty()) saveCheckpoint(checkpoint_file_);
     }
-    bar.update(t_, t_end, steps_);
+    bar.update(t_, scene_.run.end_time, steps_);
   }
-  if (energy_.empty() || energy_.back().t < t_) recordEnergy();
+  if (energy_.empty() || energy_.back().t < t_) {
+    const double keep = next_energy_;
+    recordEnergy();
+    next_energy_ = keep;  // a record at a segment end does not shift the regular cadence
+  }
+}
+
+// ---- checkpoints ----
+namespace {
+constexpr char kCheckpointMagic[8] = {'C', 'R', 'T', 'R', 'C', 'K', 'P', '1'};
+}
+
+void Simulation::saveCheckpoint(const std::string& file) const {
+  std::ostringstream buf(std::ios::binary);
+  BinaryWriter w(buf);
+  buf.write(kCheckpointMagic, 8);
+  w.put(std::string(kCommit));
+  w.put(scene_key_);
+  w.put(t_); w.put(steps_); w.put(settle_time_); w.put(impact_energy_); w.put(wall_internal0_);
+  w.put(next_energy_); w.put(segment_); w.put(settle_wall_); w.put(attempts_);
+  w.put(wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - attempt_start_).count());
+  w.put(watch_);
+  w.put(energy_);
+  w.put(initial_profile_.bin); w.put(initial_profile_.r); w.put(initial_profile_.z);
+  w.put(P_.x); w.put(P_.v); w.put(P_.rho); w.put(P_.u); w.put(P_.S); w.put(P_.mass);
+  w.put(P_.material); w.put(P_.fixed); w.put(P_.body); w.put(P_.id);
+  w.put(uint64_t(0x454e44434b50ULL));  // end marker
+  writeFileAtomic(file, buf.str());
+}
+
+bool Simulation::loadCheckpoint(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return false;
+  char magic[8];
+  in.read(magic, 8);
+  if (!in || !std::equal(magic, magic + 8, kCheckpointMagic)) return false;
+  BinaryReader r(in);
+  std::string commit, key;
+  r.get(commit);
+  r.get(key);
+  if (commit != kCommit || key != scene_key_) return false;
+  r.get(t_); r.get(steps_); r.get(settle_time_); r.get(impact_energy_); r.get(wall_internal0_);
+  r.get(next_energy_); r.get(segment_); r.get(settle_wall_); r.get(attempts_); r.get(wall_before_);
+  r.get(watch_);
+  r.get(energy_);
+  r.get(initial_profile_.bin); r.get(initial_profile_.r); r.get(initial_profile_.z);
+  Particles P;
+  r.get(P.x); r.get(P.v); r.get(P.rho); r.get(P.u); r.get(P.S); r.get(P.mass);
+  r.get(P.material); r.get(P.fixed); r.get(P.body); r.get(P.id);
+  uint64_t end = 0;
+  r.get(end);
+  if (end != 0x454e44434b50ULL) throw std::runtime_error("checkpoint " + file + ": corrupt (no end marker)");
+  P_ = std::move(P);
+  ev_.invalidate();
+  ++attempts_;
+  return true;
 }
 
 double Simulation::energyError() const {
@@ -170,12 +244,10 @@ CraterMetrics Simulation::crater(SurfaceProfile* final_profile) {
 
 nlohmann::json Simulation::run(const RunOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
-  const auto t0 = std::chrono::steady_clock::now();
-  std::filesystem::create_directories(o.out_dir);
-  prepareTarget();
-  const double settle_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  strike();
-  resetWatch();
+  attempt_start_ = std::chrono::steady_clock::now();
+  const std::filesystem::path out(o.out_dir);
+  std::filesystem::create_directories(out);
+  const std::string ckpt = (out / "checkpoint.bin").string();
 
   const int nsnap = scene_.run.snapshots;
   EosState eos;
@@ -183,19 +255,34 @@ nlohmann::json Simulation::run(const RunOptions& o) {
     ev_.computeEos(P_, eos);
     char name[64];
     std::snprintf(name, sizeof name, "snapshot_%05d.vtu", k);
-    writeVtu((std::filesystem::path(o.out_dir) / name).string(), P_, eos, t_);
+    writeVtu((out / name).string(), P_, eos, t_);
   };
-  const double t_end = scene_.run.end_time;
-  if (nsnap > 0) {
-    snapshot(0);
-    for (int k = 1; k <= nsnap; ++k) {
-      runUntil(t_end * k / nsnap, o.progress);
-      snapshot(k);
-    }
-  } else {
-    runUntil(t_end, o.progress);
+
+  bool resumed = o.resume && std::filesystem::exists(ckpt) && loadCheckpoint(ckpt);
+  if (!resumed) {
+    wall_before_ = 0.0;
+    attempts_ = 1;
+    prepareTarget();
+    settle_wall_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - attempt_start_).count();
+    strike();
+    resetWatch();
+    if (nsnap > 0) snapshot(0);
+    ev_.invalidate();  // step 0 is a checkpoint boundary too
+    if (scene_.run.checkpoint_steps > 0) saveCheckpoint(ckpt);
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (scene_.run.checkpoint_steps > 0) setCheckpointFile(ckpt);
+
+  const double t_end = scene_.run.end_time;
+  const int segments = std::max(nsnap, 1);
+  for (; segment_ <= segments; ++segment_) {
+    runUntil(t_end * segment_ / segments, o.progress);
+    if (nsnap > 0) snapshot(segment_);
+  }
+  segment_ = segments;
+  setCheckpointFile("");
+  const double wall =
+      wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - attempt_start_).count();
+  const double settle_wall = settle_wall_;
 
   SurfaceProfile fin;
   const CraterMetrics cm = crater(&fin);
@@ -229,19 +316,25 @@ nlohmann::json Simulation::run(const RunOptions& o) {
   res["run"] = {{"particles", P_.size()},
                 {"moving_particles", moving},
                 {"wall_particles", fixed},
+                {"wall_thickness_m", wallThickness(scene_)},
                 {"steps", steps_},
                 {"wall_s", wall},
                 {"settle_wall_s", settle_wall},
                 {"settle_time_s", settle_time_},
                 {"t_end_s", t_},
                 {"stop_reason", "end_time"},
+                {"resumed", attempts_ > 1},
+                {"engine_processes", attempts_},
+                {"escaped_particles", escapedParticles()},
+                {"escaped_particles_max", watch_.escaped_max},
                 {"energy_error", energyError()},
                 {"dt_min_s", watch_.dt_min},
                 {"dt_max_s", watch_.dt_max},
                 {"max_target_speed_m_s", watch_.max_speed_target},
                 {"threads", omp_get_max_threads()},
                 {"particle_steps_per_s", wall > settle_wall ? double(P_.size()) * steps_ / (wall - settle_wall) : 0.0}};
-  writeFileAtomic((std::filesystem::path(o.out_dir) / "result.json").string(), res.dump(2) + "\n");
+  writeFileAtomic((out / "result.json").string(), res.dump(2) + "\n");
+  std::filesystem::remove(ckpt);  // the result is final; the checkpoint is no longer needed
   return res;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 /// @file simulation.hpp
 /// @brief One impact simulation from a scene: build, settle, strike, run, measure, write.
+#include <chrono>
 #include <string>
 #include <vector>
 #include <nlohmann/json.hpp>
@@ -17,6 +18,8 @@ struct RunOptions {
   std::string out_dir;    ///< where result.json, profile.csv, energy.csv go
   int threads = 0;        ///< 0: OpenMP default
   bool progress = true;   ///< progress line when stderr is a terminal
+  /// Continue from out_dir/checkpoint.bin when it exists and belongs to the same scene.
+  bool resume = false;
 };
 
 /// Extremes over the run, for stability checks.
@@ -24,6 +27,7 @@ struct RunWatch {
   double max_speed_target = 0.0;  ///< over moving target particles [m/s]
   double max_accel_target = 0.0;  ///< [m/s^2]
   double dt_min = 1e30, dt_max = 0.0;
+  long escaped_max = 0;            ///< most target particles outside the container at a record
 };
 
 class Simulation {
@@ -38,8 +42,18 @@ class Simulation {
   void strike();
   /// One predictor-corrector step, at most dt_max long; updates the watch and the clock.
   double step(double dt_max);
-  /// Run from the current time to `t_end`, recording the energy budget.
+  /// Run from the current time to `t_end`, recording the energy budget; every
+  /// run.checkpoint_steps steps the neighbour list is rebuilt and, if a checkpoint file is set,
+  /// the state is saved there.
   void runUntil(double t_end, bool progress);
+  /// Where runUntil saves checkpoints ("" : nowhere).
+  void setCheckpointFile(std::string file) { checkpoint_file_ = std::move(file); }
+  /// Save the whole run state (atomically) / restore it. load returns false, changing nothing,
+  /// when the file belongs to another scene or another engine build.
+  void saveCheckpoint(const std::string& file) const;
+  bool loadCheckpoint(const std::string& file);
+  /// Target particles below the surface and beyond the container now.
+  long escapedParticles() const;
   /// The whole pipeline; writes the outputs and returns result.json's content.
   nlohmann::json run(const RunOptions& o);
 
@@ -74,6 +88,15 @@ class Simulation {
   double wall_internal0_ = 0.0;
   RunWatch watch_;
   std::vector<EnergyBudget> energy_;
+  double next_energy_ = 0.0;   ///< time of the next energy record
+  int segment_ = 1;            ///< snapshot segment being run (1..snapshots, or 1)
+  double wall_before_ = 0.0;   ///< wall time of earlier attempts (resumed runs) [s]
+  double settle_wall_ = 0.0;   ///< wall time of the settling [s]
+  int attempts_ = 1;           ///< engine processes this run has taken (1 + resumes)
+  std::string checkpoint_file_;
+  std::chrono::steady_clock::time_point attempt_start_ = std::chrono::steady_clock::now();
+  std::string scene_key_;      ///< canonical scene text, identifies a checkpoint's scene
+  double energyInterval() const;
   SurfaceProfile initial_profile_;
   ProfileOptions profileOptions() const;
   void recordEnergy();

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# One command: install dependencies, build, and run the small default impact
-# (3d quartz sand, 100 m/s polycarbonate cylinder, 6 cm target, h = 0.5 cm, 5 ms).
+# One command: install dependencies, build, and run the small default study (studies/quick.json:
+# quartz and glass at 50, 100, 200 m/s, h = 0.5 cm, quarter targets, 5 ms; about a minute on 2
+# cores), then show its status and results. Re-running it resumes and runs nothing twice.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh
-./build/engine/crater run scenes/quick_quartz_3d.json --out out/quick "$@"
-echo "results: out/quick/result.json, out/quick/profile.csv, out/quick/energy.csv"
+./build/sweep/sweep run studies/quick.json --jobs 2 "$@"
+./build/sweep/sweep status studies/quick.json
+./build/sweep/sweep results studies/quick.json
+echo "database: studies/quick/results.sqlite; per point: studies/quick/points/<id>/"

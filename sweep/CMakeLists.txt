@@ -1,1 +1,8 @@
+add_library(craterlab_sweep STATIC study.cpp workdir.cpp ingest.cpp driver.cpp local_backend.cpp slurm_backend.cpp
+            report_tables.cpp)
+target_include_directories(craterlab_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(craterlab_sweep PUBLIC craterlab_engine craterlab_db)
 
+add_executable(sweep main.cpp)
+target_link_libraries(sweep PRIVATE craterlab_sweep CLI11::CLI11)
+add_dependencies(sweep crater)

@@ -1,14 +1,14 @@
 function(craterlab_test name label)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE craterlab_engine GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE craterlab_sweep GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE CRATER_BIN="$<TARGET_FILE:crater>"
+  target_compile_definitions(${name} PRIVATE CRATER_BIN="$<TARGET_FILE:crater>" SWEEP_BIN="$<TARGET_FILE:sweep>"
                              CRATERLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  add_dependencies(${name} crater)
+  add_dependencies(${name} crater sweep)
   add_test(NAME ${name} COMMAND ${name})
   # Physics and threading tests use both cores: never co-schedule them (an oversubscribed
   # OpenMP team spins and runs many times slower).
-  if(label STREQUAL "physics" OR name STREQUAL "test_conservation")
+  if(label STREQUAL "physics" OR name STREQUAL "test_conservation" OR name STREQUAL "test_sweep_resume" OR name STREQUAL "test_sweep_slurm")
     set_tests_properties(${name} PROPERTIES LABELS ${label} PROCESSORS 2 ENVIRONMENT "OMP_NUM_THREADS=2")
   else()
     set_tests_properties(${name} PROPERTIES LABELS ${label})
@@ -26,3 +26,8 @@ craterlab_test(test_pwave physics)
 craterlab_test(test_quiet_target physics)
 craterlab_test(test_impact_run physics)
 craterlab_test(test_symmetry_planes physics)
+craterlab_test(test_study_expansion unit)
+craterlab_test(test_study_errors behaviour)
+craterlab_test(test_sweep_resume behaviour)
+craterlab_test(test_sweep_slurm behaviour)
+craterlab_test(test_extremes_corners physics)

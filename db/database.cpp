@@ -1,0 +1,125 @@
+#include "database.hpp"
+
+#include "schema.hpp"
+
+namespace crater::db {
+
+namespace {
+void check(sqlite3* db, int rc, const std::string& what) {
+  if (rc != SQLITE_OK && rc != SQLITE_DONE && rc != SQLITE_ROW)
+    throw DbError(what + ": " + (db ? sqlite3_errmsg(db) : sqlite3_errstr(rc)));
+}
+}  // namespace
+
+Statement::Statement(sqlite3* db, const std::string& sql) : db_(db) {
+  check(db_, sqlite3_prepare_v2(db_, sql.c_str(), int(sql.size()), &st_, nullptr), "prepare: " + sql);
+}
+Statement::~Statement() { sqlite3_finalize(st_); }
+Statement& Statement::bind(int i, double v) { check(db_, sqlite3_bind_double(st_, i, v), "bind"); return *this; }
+Statement& Statement::bind(int i, int64_t v) { check(db_, sqlite3_bind_int64(st_, i, v), "bind"); return *this; }
+Statement& Statement::bind(int i, const std::string& v) {
+  check(db_, sqlite3_bind_text(st_, i, v.data(), int(v.size()), SQLITE_TRANSIENT), "bind");
+  return *this;
+}
+Statement& Statement::bindNull(int i) { check(db_, sqlite3_bind_null(st_, i), "bind"); return *this; }
+bool Statement::step() {
+  const int rc = sqlite3_step(st_);
+  check(db_, rc, std::string("step: ") + sqlite3_sql(st_));
+  return rc == SQLITE_ROW;
+}
+void Statement::run() {
+  while (step()) {
+  }
+  reset();
+}
+void Statement::reset() {
+  sqlite3_reset(st_);
+  sqlite3_clear_bindings(st_);
+}
+int Statement::columns() const { return sqlite3_column_count(st_); }
+std::string Statement::name(int c) const { return sqlite3_column_name(st_, c); }
+bool Statement::isNull(int c) const { return sqlite3_column_type(st_, c) == SQLITE_NULL; }
+double Statement::real(int c) const { return sqlite3_column_double(st_, c); }
+int64_t Statement::integer(int c) const { return sqlite3_column_int64(st_, c); }
+std::string Statement::text(int c) const {
+  const auto* p = sqlite3_column_text(st_, c);
+  return p ? std::string(reinterpret_cast<const char*>(p), size_t(sqlite3_column_bytes(st_, c))) : std::string();
+}
+std::string Statement::display(int c) const {
+  switch (sqlite3_column_type(st_, c)) {
+    case SQLITE_NULL: return "";
+    case SQLITE_INTEGER: return std::to_string(integer(c));
+    case SQLITE_FLOAT: {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.6g", real(c));
+      return b;
+    }
+    default: return text(c);
+  }
+}
+
+Database::Database(const std::string& path, Mode mode) : path_(path) {
+  const int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
+  const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
+  if (rc != SQLITE_OK) {
+    const std::string msg = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw DbError("cannot open database " + path + ": " + msg);
+  }
+  // Readers (sweep status) and the one writer (the driver) never block each other in WAL; a
+  // second writer waits up to a minute instead of failing with "database is locked".
+  sqlite3_busy_timeout(db_, 60000);
+  if (mode == Mode::ReadOnly) {
+    if (schemaVersion() > int(migrations().size()))
+      throw DbError(path + ": schema version " + std::to_string(schemaVersion()) + " is newer than this build");
+    return;
+  }
+  exec("PRAGMA journal_mode=WAL");
+  exec("PRAGMA synchronous=NORMAL");
+  exec("PRAGMA foreign_keys=ON");
+  migrate(*this);
+}
+
+Database::~Database() { sqlite3_close(db_); }
+
+void Database::exec(const std::string& sql) {
+  char* err = nullptr;
+  const int rc = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err);
+  if (rc != SQLITE_OK) {
+    const std::string msg = err ? err : sqlite3_errstr(rc);
+    sqlite3_free(err);
+    throw DbError(msg + " (in: " + sql.substr(0, 80) + ")");
+  }
+}
+
+std::optional<int64_t> Database::scalarInt(const std::string& sql) {
+  Statement s = prepare(sql);
+  if (!s.step() || s.isNull(0)) return std::nullopt;
+  return s.integer(0);
+}
+
+std::string Database::integrityCheck() {
+  Statement s = prepare("PRAGMA integrity_check");
+  std::string out;
+  while (s.step()) out += (out.empty() ? "" : "; ") + s.text(0);
+  return out;
+}
+
+int Database::schemaVersion() { return int(scalarInt("PRAGMA user_version").value_or(0)); }
+
+Transaction::Transaction(Database& db) : db_(db) { db_.exec("BEGIN IMMEDIATE"); }
+Transaction::~Transaction() {
+  if (open_) {
+    try {
+      db_.exec("ROLLBACK");
+    } catch (...) {
+    }
+  }
+}
+void Transaction::commit() {
+  db_.exec("COMMIT");
+  open_ = false;
+}
+
+}  // namespace crater::db

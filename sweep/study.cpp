@@ -1,0 +1,306 @@
+#include "study.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "config_reader.hpp"
+#include "scene.hpp"
+
+namespace crater::sweep {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string hashText(const std::string& text) {
+  uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+
+json parseStrictJson(const std::string& text, const std::string& where) {
+  // Duplicate keys are kept silently by most JSON readers (the last wins); in a study they are
+  // almost always a mistake, so they are refused with the key's path.
+  std::vector<std::set<std::string>> keys;
+  std::vector<std::string> path;
+  std::string last_key;
+  auto cb = [&](int, json::parse_event_t ev, json& parsed) {
+    switch (ev) {
+      case json::parse_event_t::object_start:
+        keys.emplace_back();
+        path.push_back(last_key);
+        last_key.clear();
+        break;
+      case json::parse_event_t::object_end:
+        keys.pop_back();
+        path.pop_back();
+        break;
+      case json::parse_event_t::key: {
+        last_key = parsed.get<std::string>();
+        if (!keys.back().insert(last_key).second) {
+          std::string p;
+          for (size_t i = 1; i < path.size(); ++i) p += path[i] + ".";
+          throw SceneError(where + ": " + p + last_key + ": duplicate key");
+        }
+        break;
+      }
+      case json::parse_event_t::array_start:
+        path.push_back(last_key);
+        break;
+      case json::parse_event_t::array_end:
+        path.pop_back();
+        break;
+      default:
+        break;
+    }
+    return true;
+  };
+  try {
+    return json::parse(text, cb);
+  } catch (const json::parse_error& e) {
+    std::string msg = e.what();
+    const auto p = msg.find("parse error");
+    if (p != std::string::npos) msg = msg.substr(p);
+    throw SceneError(where + ": not valid JSON: " + msg);
+  }
+}
+
+json valueAt(const json& doc, const std::string& path) {
+  const json* node = &doc;
+  std::stringstream ss(path);
+  std::string part;
+  while (std::getline(ss, part, '.')) {
+    if (!node->is_object() || !node->contains(part)) return nullptr;
+    node = &(*node)[part];
+  }
+  return *node;
+}
+
+std::vector<std::string> StudySpec::axisFields() const {
+  std::vector<std::string> f;
+  for (const auto& b : blocks)
+    for (const auto* axes : {&b.grid, &b.zip})
+      for (const auto& a : *axes)
+        if (std::find(f.begin(), f.end(), a.field) == f.end()) f.push_back(a.field);
+  return f;
+}
+
+std::string StudySpec::variant() const {
+  if (overrides.empty()) return "";
+  json o = json::object();
+  for (const auto& ov : overrides) {
+    json doc = json::object();
+    applyOverride(doc, ov);
+    o[ov.substr(0, ov.find('='))] = valueAt(doc, ov.substr(0, ov.find('=')));
+  }
+  return o.dump();
+}
+
+namespace {
+
+const std::vector<std::string> kStudyKeys = {"name", "description", "base", "set", "blocks",
+                                             "grid", "zip", "max_attempts"};
+
+/// A member's path under `where`: "FILE: blocks[0]" + "grid" -> "FILE: blocks[0].grid"; at the
+/// top ("FILE: ") no dot is added.
+std::string sub(const std::string& where, const std::string& key) {
+  return !where.empty() && where.back() == ' ' ? where + key : where + "." + key;
+}
+
+std::string listText(const std::vector<std::string>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
+  return s;
+}
+
+void checkFieldPath(const std::string& where, const std::string& field) {
+  static const std::regex ok("[A-Za-z_][A-Za-z0-9_]*(\\.[A-Za-z_][A-Za-z0-9_]*)*");
+  if (!std::regex_match(field, ok))
+    throw SceneError(where + ": \"" + field + "\" is not a scene field path (expected e.g. target.porosity)");
+}
+
+json readSetObject(const json& j, const std::string& where) {
+  if (!j.is_object()) throw SceneError(where + ": expected an object of field paths to values");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    checkFieldPath(where, it.key());
+    if (it.value().is_array() || it.value().is_object())
+      throw SceneError(sub(where, it.key()) + ": expected a single value, not a list or object");
+  }
+  return j;
+}
+
+std::vector<Axis> readAxes(const json& j, const std::string& where) {
+  if (!j.is_object()) throw SceneError(where + ": expected an object of field paths to lists of values");
+  std::vector<Axis> axes;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string at = sub(where, it.key());
+    checkFieldPath(where, it.key());
+    if (!it.value().is_array()) throw SceneError(at + ": expected a list of values");
+    if (it.value().empty()) throw SceneError(at + ": empty list (give at least one value)");
+    Axis a{it.key(), {}};
+    for (const auto& v : it.value()) {
+      if (!(v.is_number() || v.is_string() || v.is_boolean()))
+        throw SceneError(at + ": values must be numbers, strings or booleans");
+      for (const auto& w : a.values)
+        if (w == v) throw SceneError(at + ": value " + v.dump() + " is listed twice");
+      a.values.push_back(v);
+    }
+    axes.push_back(std::move(a));
+  }
+  return axes;
+}
+
+Block readBlock(const json& j, const std::string& where) {
+  if (!j.is_object()) throw SceneError(where + ": expected an object with grid, zip and/or set");
+  Block b;
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (it.key() != "grid" && it.key() != "zip" && it.key() != "set")
+      throw SceneError(sub(where, it.key()) + ": unknown field (expected grid, zip, set)");
+  if (j.contains("grid")) b.grid = readAxes(j["grid"], sub(where, "grid"));
+  if (j.contains("zip")) b.zip = readAxes(j["zip"], sub(where, "zip"));
+  if (j.contains("set")) b.set = readSetObject(j["set"], sub(where, "set"));
+  for (size_t k = 1; k < b.zip.size(); ++k)
+    if (b.zip[k].values.size() != b.zip[0].values.size())
+      throw SceneError(sub(sub(where, "zip"), b.zip[k].field) + ": " + std::to_string(b.zip[k].values.size()) +
+                       " values, but " + b.zip[0].field + " has " + std::to_string(b.zip[0].values.size()) +
+                       " (zipped lists must be equally long)");
+  std::set<std::string> seen;
+  for (const auto* axes : {&b.grid, &b.zip})
+    for (const auto& a : *axes)
+      if (!seen.insert(a.field).second)
+        throw SceneError(where + ": " + a.field + " is swept in both grid and zip");
+  for (auto it = b.set.begin(); it != b.set.end(); ++it)
+    if (seen.count(it.key())) throw SceneError(where + ": " + it.key() + " is both swept and set");
+  return b;
+}
+
+}  // namespace
+
+StudySpec loadStudy(const std::string& file, const std::vector<std::string>& overrides) {
+  StudySpec s;
+  s.file = file;
+  s.overrides = overrides;
+  std::ifstream in(file);
+  if (!in) throw SceneError(file + ": cannot open study file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const json j = parseStrictJson(buf.str(), file);
+  s.source = j;
+  if (!j.is_object()) throw SceneError(file + ": a study must be a JSON object");
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (std::find(kStudyKeys.begin(), kStudyKeys.end(), it.key()) == kStudyKeys.end())
+      throw SceneError(file + ": " + it.key() + ": unknown field (expected " + listText(kStudyKeys) + ")");
+
+  if (!j.contains("name") || !j["name"].is_string()) throw SceneError(file + ": name: required, a string");
+  s.name = j["name"].get<std::string>();
+  if (!std::regex_match(s.name, std::regex("[A-Za-z0-9_.-]{1,64}")))
+    throw SceneError(file + ": name: \"" + s.name + "\" must be 1-64 characters of A-Z a-z 0-9 _ . -");
+  if (j.contains("description")) {
+    if (!j["description"].is_string()) throw SceneError(file + ": description: expected a string");
+    s.description = j["description"].get<std::string>();
+  }
+  if (j.contains("max_attempts")) {
+    const json& m = j["max_attempts"];
+    if (!m.is_number_integer() || m.get<long>() < 1 || m.get<long>() > 100)
+      throw SceneError(file + ": max_attempts: expected an integer in [1, 100]");
+    s.max_attempts = m.get<int>();
+  }
+
+  if (!j.contains("base")) throw SceneError(file + ": base: required (a scene object or a scene file path)");
+  if (j["base"].is_string()) {
+    fs::path p = j["base"].get<std::string>();
+    if (p.is_relative()) p = fs::path(file).parent_path() / p;
+    if (!fs::exists(p)) throw SceneError(file + ": base: scene file " + p.string() + " not found");
+    s.base = parseJsonFile(p.string());
+  } else if (j["base"].is_object()) {
+    s.base = j["base"];
+  } else {
+    throw SceneError(file + ": base: expected a scene object or a scene file path");
+  }
+  if (j.contains("set")) s.set = readSetObject(j["set"], file + ": set");
+  for (auto it = s.set.begin(); it != s.set.end(); ++it) setFieldByPath(s.base, it.key(), it.value(), file + ": set");
+
+  const bool top = j.contains("grid") || j.contains("zip");
+  if (top && j.contains("blocks")) throw SceneError(file + ": give either blocks or a top-level grid/zip, not both");
+  if (top) {
+    json b = json::object();
+    if (j.contains("grid")) b["grid"] = j["grid"];
+    if (j.contains("zip")) b["zip"] = j["zip"];
+    s.blocks.push_back(readBlock(b, file + ": "));
+  } else if (j.contains("blocks")) {
+    if (!j["blocks"].is_array()) throw SceneError(file + ": blocks: expected a list of blocks");
+    if (j["blocks"].empty()) throw SceneError(file + ": blocks: empty list (give at least one block)");
+    for (size_t k = 0; k < j["blocks"].size(); ++k)
+      s.blocks.push_back(readBlock(j["blocks"][k], file + ": blocks[" + std::to_string(k) + "]"));
+  } else {
+    s.blocks.push_back(Block{});  // a single point: the base scene
+  }
+  for (const auto& o : overrides) {
+    json probe = json::object();
+    applyOverride(probe, o);  // syntax check of each --set now, one line naming it
+  }
+  return s;
+}
+
+std::vector<StudyPoint> expandStudy(const StudySpec& s) {
+  std::vector<StudyPoint> out;
+  std::map<std::string, size_t> index;
+  for (size_t bi = 0; bi < s.blocks.size(); ++bi) {
+    const Block& b = s.blocks[bi];
+    const std::string where = s.file + ": " + (s.source.contains("blocks") ? "blocks[" + std::to_string(bi) + "]"
+                                                            : s.source.contains("grid") ? "grid" : s.source.contains("zip") ? "zip" : "base");
+    // Grid: mixed-radix counter over the axes (last axis fastest); zip: one row per index.
+    size_t grid_n = 1;
+    for (const auto& a : b.grid) grid_n *= a.values.size();
+    const size_t zip_n = b.zip.empty() ? 1 : b.zip[0].values.size();
+    for (size_t gi = 0; gi < grid_n; ++gi) {
+      for (size_t zi = 0; zi < zip_n; ++zi) {
+        json scene = s.base;
+        json coords = json::object();
+        for (auto it = b.set.begin(); it != b.set.end(); ++it) setFieldByPath(scene, it.key(), it.value(), where);
+        size_t rem = gi;
+        for (size_t k = b.grid.size(); k-- > 0;) {
+          const Axis& a = b.grid[k];
+          const json& v = a.values[rem % a.values.size()];
+          rem /= a.values.size();
+          setFieldByPath(scene, a.field, v, where + " " + a.field);
+          coords[a.field] = v;
+        }
+        for (const Axis& a : b.zip) {
+          setFieldByPath(scene, a.field, a.values[zi], where + " " + a.field);
+          coords[a.field] = a.values[zi];
+        }
+        for (const auto& o : s.overrides) applyOverride(scene, o);
+        Scene parsed;
+        try {
+          parsed = parseScene(scene);
+        } catch (const SceneError& e) {
+          std::string at;
+          for (auto it = coords.begin(); it != coords.end(); ++it)
+            at += (at.empty() ? " at " : ", ") + it.key() + " = " + it.value().dump();
+          throw SceneError(where + at + ": " + e.what());
+        }
+        StudyPoint p;
+        p.scene = parsed.resolved();
+        p.id = hashText(p.scene.dump());
+        p.coords = coords;
+        p.block = int(bi);
+        if (index.count(p.id)) continue;  // shared by two blocks (or collapsed by --set): runs once
+        index[p.id] = out.size();
+        out.push_back(std::move(p));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace crater::sweep

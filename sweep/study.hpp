@@ -1,0 +1,70 @@
+#pragma once
+/// @file study.hpp
+/// @brief A study file: a base scene and blocks of axes over scene fields, expanded into
+/// distinct points, each identified by the hash of its canonical scene.
+///
+/// {
+///   "name": "porosity_poisson",            // [A-Za-z0-9_.-]+, names the work folder
+///   "description": "...",                  // optional
+///   "base": "../scenes/x.json" | { scene }, // a path is relative to the study file
+///   "set": { "run.end_time": 0.1 },         // optional: fields applied to every point
+///   "blocks": [                              // a union of blocks (or "grid"/"zip" at top level)
+///     { "grid": { "target.porosity": [0.3, 0.4, 0.5] },     // cartesian product
+///       "zip":  { "projectile.speed": [100, 200], "run.end_time": [0.3, 0.2] },  // lock-step
+///       "set":  { "target.poisson": 0.25 } }                 // fields fixed in this block
+///   ],
+///   "max_attempts": 3                        // failed attempts before a point is left failed
+/// }
+#include <string>
+#include <vector>
+#include <nlohmann/json.hpp>
+
+namespace crater::sweep {
+
+struct Axis {
+  std::string field;                 ///< dotted scene path
+  std::vector<nlohmann::json> values;
+};
+
+struct Block {
+  std::vector<Axis> grid, zip;
+  nlohmann::json set = nlohmann::json::object();
+};
+
+struct StudySpec {
+  std::string file;                  ///< the study file as given
+  std::string name, description;
+  nlohmann::json base;               ///< base scene, the study's "set" applied
+  nlohmann::json set = nlohmann::json::object();
+  std::vector<std::string> overrides;  ///< command-line --set, in order
+  std::vector<Block> blocks;
+  int max_attempts = 3;
+  nlohmann::json source;             ///< the file's JSON
+
+  /// The swept fields of all blocks, in order of first appearance.
+  std::vector<std::string> axisFields() const;
+  /// Canonical text of the command-line overrides ("" when none): with the name, the study's key.
+  std::string variant() const;
+};
+
+struct StudyPoint {
+  std::string id;                    ///< 16 hex digits: FNV-1a 64 of the canonical scene text
+  nlohmann::json scene;              ///< canonical scene (Scene::resolved())
+  nlohmann::json coords = nlohmann::json::object();  ///< swept field -> value for this point
+  int block = 0;
+};
+
+/// Read and check a study file; every problem is a one-line crater::SceneError naming the file
+/// and the field.
+StudySpec loadStudy(const std::string& file, const std::vector<std::string>& overrides = {});
+/// All distinct points, in order of first appearance; a point in several blocks appears once.
+/// Validates every point's scene (a bad value names the block, axis and value).
+std::vector<StudyPoint> expandStudy(const StudySpec& s);
+/// 16 hex digits of FNV-1a 64 over `text`.
+std::string hashText(const std::string& text);
+/// Parse JSON text, rejecting duplicate keys; syntax errors become one-line SceneErrors.
+nlohmann::json parseStrictJson(const std::string& text, const std::string& where);
+/// The value at a dotted path, or null.
+nlohmann::json valueAt(const nlohmann::json& doc, const std::string& path);
+
+}  // namespace crater::sweep

@@ -1,0 +1,37 @@
+// Physics: short versions of every point of studies/extremes.json (1000 m/s; porosity 0.3/0.5;
+// Poisson 0.027/0.4; both sands; h = 0.773 and 0.258 cm) stay numerically stable: no NaN
+// (Simulation::step throws on one), the energy budget closed within 5% of the impact energy,
+// no sand leaving through the container, and no collapse of the time step. The fine points
+// use a 4 cm target so that the test stays short; the full study is run by
+// `sweep run studies/extremes.json` (docs/validation.md).
+#include <gtest/gtest.h>
+
+#include "config_reader.hpp"
+#include "simulation.hpp"
+#include "study.hpp"
+
+using namespace crater;
+
+TEST(ExtremesCorners, EveryCornerIsStableOverItsFirstMilliseconds) {
+  const auto spec = sweep::loadStudy(std::string(CRATERLAB_SOURCE_DIR) + "/studies/extremes.json");
+  const auto points = sweep::expandStudy(spec);
+  ASSERT_EQ(points.size(), 12u);
+  for (const auto& p : points) {
+    nlohmann::json scene = p.scene;
+    const bool fine = scene["resolution"]["h"].get<double>() < 0.005;
+    scene["run"]["end_time"] = fine ? 0.0005 : 0.003;
+    if (fine) scene["target"]["radius"] = 0.04;
+    Simulation sim(parseScene(scene));
+    sim.prepareTarget();
+    sim.strike();
+    sim.resetWatch();
+    const std::string what = p.coords.dump() + (fine ? " (fine)" : "");
+    ASSERT_NO_THROW(sim.runUntil(scene["run"]["end_time"].get<double>(), false)) << what;
+    EXPECT_LT(sim.energyError(), 0.05) << what;
+    EXPECT_EQ(sim.watch().escaped_max, 0) << what;
+    EXPECT_EQ(sim.escapedParticles(), 0) << what;
+    EXPECT_GT(sim.watch().dt_min, 0.1 * sim.watch().dt_max) << what;
+    std::printf("%s: %zu particles, %ld steps, energy error %.3g%%, dt %.3g..%.3g s\n", what.c_str(),
+                sim.particles().size(), sim.steps(), 100 * sim.energyError(), sim.watch().dt_min, sim.watch().dt_max);
+  }
+}
