@@ -13,10 +13,11 @@ add_library(craterlab_engine STATIC
   integrator.cpp
   setup.cpp
   crater_profile.cpp
+  diagnostics.cpp
   vtk_writer.cpp
   simulation.cpp)
 target_include_directories(craterlab_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(craterlab_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+target_link_libraries(craterlab_engine PUBLIC craterlab_analysis Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 
 add_executable(crater main.cpp)
 target_link_libraries(crater PRIVATE craterlab_engine CLI11::CLI11)

@@ -129,6 +129,25 @@ Scene parseScene(const nlohmann::json& j) {
     s.run.checkpoint_steps = static_cast<int>(r.integer("checkpoint_steps", 1000, 0, 100000000));
     r.finish();
   }
+  if (root.has("diagnostics")) {
+    auto d = root.object("diagnostics");
+    auto lengths = [&](const std::string& key, std::vector<double>& out) {
+      if (!d.has(key)) return;
+      const auto& a = d.raw(key);
+      if (!a.is_array() || a.empty() || a.size() > 50)
+        throw SceneError(d.at(key) + ": expected a list of 1 to 50 lengths in [0, 10] m");
+      out.clear();
+      for (const auto& v : a) {
+        if (!v.is_number() || v.get<double>() < 0.0 || v.get<double>() > 10.0)
+          throw SceneError(d.at(key) + ": expected a list of 1 to 50 lengths in [0, 10] m");
+        out.push_back(v.get<double>());
+      }
+    };
+    lengths("probe_depths", s.diagnostics.probe_depths);
+    lengths("probe_distances", s.diagnostics.probe_distances);
+    s.diagnostics.probe_interval = d.number("probe_interval", 0.0, 0.0, 1.0);
+    d.finish();
+  }
   root.finish();
 
   // Cross-field checks.
@@ -177,6 +196,8 @@ nlohmann::json Scene::resolved() const {
                       {"checkpoint_steps", run.checkpoint_steps}};
   if (run.settle_time < 0) r["settle_time"] = "auto"; else r["settle_time"] = run.settle_time;
   j["run"] = r;
+  j["diagnostics"] = {{"probe_depths", diagnostics.probe_depths}, {"probe_distances", diagnostics.probe_distances},
+                      {"probe_interval", diagnostics.probe_interval}};
   if (source.contains("materials")) j["materials"] = source["materials"];
   return j;
 }

@@ -50,6 +50,13 @@ struct RunSpec {
   int checkpoint_steps = 1000;
 };
 
+/// Seismic probes (MODEL.md 6): every depth x every distance from the impact point, on the +x axis.
+struct DiagnosticsSpec {
+  std::vector<double> probe_depths = {0.005, 0.025};
+  std::vector<double> probe_distances = {0.05, 0.07, 0.09};
+  double probe_interval = 0.0;  ///< sampling interval [s] (0: end_time / 2000)
+};
+
 struct Scene {
   Geometry geometry = Geometry::ThreeD;
   bool symmetry_x = false;  ///< mirror plane x = 0 (3d only)
@@ -62,6 +69,7 @@ struct Scene {
   double alpha = 1.0, beta = 2.0;
   bool kernel_correction = true;
   RunSpec run;
+  DiagnosticsSpec diagnostics;
   MaterialLibrary library = MaterialLibrary::builtin();
   nlohmann::json source;    ///< the scene as given (after overrides)
 

@@ -44,7 +44,9 @@ Simulation::Simulation(Scene scene)
       materials_(runMaterials(scene_)),
       cfg_(solverConfigFor(scene_, materials_[kTargetMaterial])),
       ev_(cfg_, materials_),
-      scene_key_(scene_.resolved().dump()) {}
+      scene_key_(scene_.resolved().dump()) {
+  diag_.configure(scene_, materials_[kTargetMaterial], ev_);
+}
 
 double Simulation::energyInterval() const {
   return scene_.run.energy_interval > 0 ? scene_.run.energy_interval : scene_.run.end_time / 500.0;
@@ -109,6 +111,7 @@ void Simulation::strike() {
   energy_.clear();
   next_energy_ = 0.0;
   segment_ = 1;
+  diag_.start(P_, ev_);
   recordEnergy();
 }
 
@@ -125,6 +128,7 @@ double Simulation::step(double dt_max) {
   if (dt < dt_max) watch_.dt_min = std::min(watch_.dt_min, dt);  // a step cut to land on an output time is not a collapse
   watch_.dt_max = std::max(watch_.dt_max, dt);
   const Rates& r = integ_.lastRates();
+  diag_.afterStep(t_, P_, r, ev_);
   double vmax = 0.0, amax = 0.0;
   bool finite = true;
   for (size_t i = 0; i < P_.size(); ++i) {
@@ -181,6 +185,7 @@ void Simulation::saveCheckpoint(const std::string& file) const {
   w.put(initial_profile_.bin); w.put(initial_profile_.r); w.put(initial_profile_.z);
   w.put(P_.x); w.put(P_.v); w.put(P_.rho); w.put(P_.u); w.put(P_.S); w.put(P_.mass);
   w.put(P_.material); w.put(P_.fixed); w.put(P_.body); w.put(P_.id);
+  diag_.save(w);
   w.put(uint64_t(0x454e44434b50ULL));  // end marker
   writeFileAtomic(file, buf.str());
 }
@@ -204,10 +209,13 @@ bool Simulation::loadCheckpoint(const std::string& file) {
   Particles P;
   r.get(P.x); r.get(P.v); r.get(P.rho); r.get(P.u); r.get(P.S); r.get(P.mass);
   r.get(P.material); r.get(P.fixed); r.get(P.body); r.get(P.id);
+  ImpactDiagnostics diag = diag_;
+  diag.load(r);
   uint64_t end = 0;
   r.get(end);
   if (end != 0x454e44434b50ULL) throw std::runtime_error("checkpoint " + file + ": corrupt (no end marker)");
   P_ = std::move(P);
+  diag_ = std::move(diag);
   ev_.invalidate();
   ++attempts_;
   return true;
@@ -333,6 +341,7 @@ nlohmann::json Simulation::run(const RunOptions& o) {
                 {"max_target_speed_m_s", watch_.max_speed_target},
                 {"threads", omp_get_max_threads()},
                 {"particle_steps_per_s", wall > settle_wall ? double(P_.size()) * steps_ / (wall - settle_wall) : 0.0}};
+  res["diagnostics"] = diag_.finish(cm, out.string());
   writeFileAtomic((out / "result.json").string(), res.dump(2) + "\n");
   std::filesystem::remove(ckpt);  // the result is final; the checkpoint is no longer needed
   return res;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "crater_profile.hpp"
+#include "diagnostics.hpp"
 #include "energy.hpp"
 #include "integrator.hpp"
 #include "rates.hpp"
@@ -64,6 +65,7 @@ class Simulation {
   Particles& particles() { return P_; }
   RateEvaluator& evaluator() { return ev_; }
   const RunWatch& watch() const { return watch_; }
+  const ImpactDiagnostics& diagnostics() const { return diag_; }
   const std::vector<EnergyBudget>& energyLog() const { return energy_; }
   double time() const { return t_; }
   long steps() const { return steps_; }
@@ -87,6 +89,7 @@ class Simulation {
   double impact_energy_ = 0.0;
   double wall_internal0_ = 0.0;
   RunWatch watch_;
+  ImpactDiagnostics diag_;
   std::vector<EnergyBudget> energy_;
   double next_energy_ = 0.0;   ///< time of the next energy record
   int segment_ = 1;            ///< snapshot segment being run (1..snapshots, or 1)

@@ -1,7 +1,8 @@
 add_library(craterlab_sweep STATIC study.cpp workdir.cpp ingest.cpp driver.cpp local_backend.cpp slurm_backend.cpp
-            report_tables.cpp)
+            report_tables.cpp study_report.cpp)
 target_include_directories(craterlab_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(craterlab_sweep PUBLIC craterlab_engine craterlab_db)
+target_link_libraries(craterlab_sweep PUBLIC craterlab_engine craterlab_db craterlab_analysis)
+target_compile_definitions(craterlab_sweep PRIVATE CRATERLAB_ANALYSIS_DIR="${CMAKE_SOURCE_DIR}/analysis")
 
 add_executable(sweep main.cpp)
 target_link_libraries(sweep PRIVATE craterlab_sweep CLI11::CLI11)

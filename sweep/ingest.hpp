@@ -1,7 +1,8 @@
 #pragma once
 /// @file ingest.hpp
 /// @brief Turn a finished engine folder (result.json, energy.csv, profile.csv) into database
-/// rows: every number of result.json as a metric named by its path, the CSVs as series.
+/// rows: every number of result.json as a metric named by its path; energy.csv, profile.csv and
+/// probes.csv as series (the per-particle peak-acceleration and attenuation files stay in the folder).
 #include <string>
 
 #include "study_store.hpp"

@@ -7,6 +7,7 @@
 #include "database.hpp"
 #include "driver.hpp"
 #include "report_tables.hpp"
+#include "study_report.hpp"
 #include "study.hpp"
 
 using namespace crater;
@@ -61,6 +62,20 @@ int main(int argc, char** argv) {
   query->add_option("--format", format, "table, csv or json")->check(CLI::IsMember({"table", "csv", "json"}));
   auto* expand = app.add_subcommand("expand", "list the study's distinct points without running anything");
   common(expand);
+  std::string table = "runs", figure, out, figures, axis;
+  auto* report = app.add_subcommand("report", "a table of the study (runs, scaling, convergence, porosity-poisson)");
+  common(report);
+  report->add_option("--table", table, "runs, scaling, convergence or porosity-poisson")
+      ->check(CLI::IsMember({"runs", "scaling", "convergence", "porosity-poisson"}));
+  report->add_option("--format", format, "md, csv, tex or table")->check(CLI::IsMember({"md", "csv", "tex", "table", "json"}));
+  report->add_option("--figures", figures, "also write every figure as PNG into this folder");
+  report->add_option("--axis", axis, "convergence: the swept field (default: resolution.h or target.radius)");
+  auto* plot = app.add_subcommand("plot", "one figure of the study as PNG (matplotlib)");
+  common(plot);
+  plot->add_option("--figure", figure, "scaling, attenuation, seismic, sound-speed, profile or tradeoff")
+      ->required()->check(CLI::IsMember({"scaling", "attenuation", "seismic", "sound-speed", "profile", "tradeoff"}));
+  plot->add_option("--out", out, "output PNG file")->required();
+  plot->add_option("--axis", axis, "tradeoff: the swept field (default: resolution.h or target.radius)");
 
   try {
     app.parse(argc, argv);
@@ -80,6 +95,12 @@ int main(int argc, char** argv) {
     if (*results) return showResults(study, vo);
     if (*query) return runQuery(study, sql, vo);
     if (*expand) return expandOnly(study, sets);
+    if (*report) {
+      if (format == "table") vo.format = "md";
+      if (report->count("--format")) vo.format = format;
+      return runReport(study, table, vo, figures, axis);
+    }
+    if (*plot) return runPlot(study, figure, out, vo, axis);
   } catch (const SceneError& e) {
     std::fprintf(stderr, "sweep: error: %s\n", e.what());
     return 2;

@@ -32,6 +32,31 @@ std::string Table::render(const std::string& format) const {
       for (size_t k = 0; k < r.size(); ++k) out += (k ? "," : "") + cell(r[k]);
       out += "\n";
     }
+  } else if (format == "md") {
+    auto row = [](const std::vector<std::string>& r) {
+      std::string l = "|";
+      for (const auto& c : r) l += " " + c + " |";
+      return l + "\n";
+    };
+    out += row(header);
+    out += "|";
+    for (size_t k = 0; k < header.size(); ++k) out += "---|";
+    out += "\n";
+    for (const auto& r : rows) out += row(r);
+  } else if (format == "tex") {
+    auto esc = [](const std::string& c) {
+      std::string e;
+      for (char ch : c) e += (ch == '_' || ch == '%' || ch == '&' || ch == '#') ? std::string("\\") + ch : std::string(1, ch);
+      return e;
+    };
+    out += "\\begin{tabular}{" + std::string(header.size(), 'l') + "}\n\\hline\n";
+    for (size_t k = 0; k < header.size(); ++k) out += (k ? " & " : "") + esc(header[k]);
+    out += " \\\\\n\\hline\n";
+    for (const auto& r : rows) {
+      for (size_t k = 0; k < r.size(); ++k) out += (k ? " & " : "") + esc(r[k]);
+      out += " \\\\\n";
+    }
+    out += "\\hline\n\\end{tabular}\n";
   } else if (format == "json") {
     json a = json::array();
     for (const auto& r : rows) {

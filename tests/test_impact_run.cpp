@@ -41,6 +41,27 @@ TEST(ImpactRun, QuartzScene3DClosesEnergyBudget) {
   }
   EXPECT_GT(rows, 100);
   EXPECT_TRUE(std::filesystem::exists(out / "profile.csv"));
+
+  // Diagnostics (MODEL.md 6). The probes at 5 cm: the first motion is upward at 0.5 cm depth and
+  // downward at 2.5 cm, as the reference study describes; the 7 and 9 cm probes lie outside
+  // this 6 cm target and say so.
+  const auto& d = r["diagnostics"];
+  int inside = 0;
+  for (const auto& p : d["probes"]) {
+    if (!p["inside_target"].get<bool>()) continue;
+    ++inside;
+    EXPECT_NEAR(p["distance_m"].get<double>(), 0.05, 1e-12);
+    EXPECT_EQ(p["first_motion"].get<std::string>(), p["depth_m"].get<double>() < 0.01 ? "up" : "down") << p.dump();
+  }
+  EXPECT_EQ(inside, 2);
+  EXPECT_TRUE(std::filesystem::exists(out / "probes.csv"));
+  // The core pressure is of the order of the impact pressure (1/2) rho c v: MPa, not Pa or GPa.
+  const double core = d["core_pressure"]["peak_pa"].get<double>();
+  EXPECT_GT(core, 1e6);
+  EXPECT_LT(core, 1e9);
+  EXPECT_TRUE(d["attenuation"]["arrived"].get<bool>());
+  EXPECT_GT(d["attenuation"]["alpha"].get<double>(), 0.0);  // pressure falls with distance
+  EXPECT_LT(d["peak_vertical_acceleration"]["fit"]["exponent"].get<double>(), 0.0);
   std::filesystem::remove_all(out);
 }
 

@@ -1,0 +1,128 @@
+#!/usr/bin/python3
+"""Draw one figure of a craterlab study from the data `sweep plot` prepared (JSON).
+
+Usage: plot_study.py DATA.json OUT.png. Only drawing happens here: the numbers (pi groups,
+fits, sound speeds) come from the C++ analysis library through `sweep plot`, so that tables and
+figures cannot disagree. Needs Debian's python3-matplotlib (/usr/bin/python3).
+"""
+import csv
+import json
+import math
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    head, body = rows[0], rows[1:]
+    cols = {h: [] for h in head}
+    for r in body:
+        for h, v in zip(head, r):
+            try:
+                cols[h].append(float(v))
+            except ValueError:
+                cols[h].append(float("nan"))
+    return cols
+
+
+def scaling(d, ax):
+    for m in d["materials"]:
+        ax.loglog(m["pi_2"], m["pi_R"], "o", label=f"{m['material']} (simulated)")
+        if "fit" in m:
+            lo, hi = min(m["pi_2"]), max(m["pi_2"])
+            xs = [lo * (hi / lo) ** (k / 20) for k in range(21)]
+            f = m["fit"]
+            ax.loglog(xs, [10 ** f["log10_K"] * x ** f["a"] for x in xs], "-",
+                      label=f"{m['material']} fit a = {f['a']:.3f} ± {f['se_a']:.3f}")
+            a_exp = m.get("a_experiment")
+            if a_exp is not None and not math.isnan(a_exp):
+                # Experimental slope through the geometric mean of the simulated points.
+                gx = math.exp(sum(math.log(x) for x in m["pi_2"]) / len(m["pi_2"]))
+                gy = math.exp(sum(math.log(y) for y in m["pi_R"]) / len(m["pi_R"]))
+                ax.loglog(xs, [gy * (x / gx) ** a_exp for x in xs], "--",
+                          label=f"{m['material']} experiment a = {a_exp:.2f}")
+    ax.set_xlabel(r"$\pi_2 = g r_p / v^2$")
+    ax.set_ylabel(r"$\pi_R = R (\rho_t / m_p)^{1/3}$")
+    ax.set_title("Crater pi-scaling (gravity regime)")
+
+
+def attenuation(d, ax):
+    for r in d["runs"]:
+        c = read_csv(r["csv"])
+        ax.loglog(c["l_over_rp"], c["P_over_P0"], ".", ms=2, alpha=0.4, label=r["label"])
+        if r.get("alpha") is not None and not math.isnan(r["alpha"] or float("nan")):
+            xs = [1, max(c["l_over_rp"])]
+            ax.loglog(xs, [10 ** r["B"] * x ** (-r["alpha"]) for x in xs], "-",
+                      label=f"fit alpha = {r['alpha']:.2f}, B = {r['B']:.2f}")
+    ax.set_xlabel(r"$l / r_p$")
+    ax.set_ylabel(r"$P / P_0$, $P_0 = \rho_0 g r_p$")
+    ax.set_title("Pressure when the shock reaches the container")
+
+
+def seismic(d, ax):
+    for r in d["runs"]:
+        if not r["curve"]:
+            continue
+        q = [c[1] for c in r["curve"]]
+        a = [c[2] for c in r["curve"]]
+        ax.loglog(q, a, "o-", ms=3, label=r["label"])
+        if "fit" in r:
+            f = r["fit"]
+            xs = [1.0, max(q)]
+            ax.loglog(xs, [f["coefficient"] * x ** f["exponent"] for x in xs], "--",
+                      label=f"fit exponent {f['exponent']:.2f}")
+    ax.set_xlabel(r"distance / $R_{rim}$")
+    ax.set_ylabel(r"peak $|a_z|$ near 0.5 cm depth [m/s$^2$]")
+    ax.set_title("Peak vertical acceleration")
+
+
+def sound_speed(d, ax):
+    for m in d["materials"]:
+        ax.semilogx(m["P_pa"], m["vp"], "-", label=f"{m['material']} $V_p$")
+        ax.semilogx(m["P_pa"], m["vs"], "--", label=f"{m['material']} $V_s$")
+    ax.set_xlabel("pressure [Pa]")
+    ax.set_ylabel("wave speed [m/s]")
+    ax.set_title("Granular (Walton) sound speeds, porosity 0.4, Poisson 0.25")
+
+
+def profile(d, ax):
+    for r in d["runs"]:
+        c = read_csv(r["csv"])
+        ax.plot([100 * x for x in c["r_m"]], [100 * z for z in c["z_surface_m"]], "-", label=r["label"])
+    ax.axhline(0.0, color="k", lw=0.5)
+    ax.set_xlabel("r [cm]")
+    ax.set_ylabel("surface height [cm]")
+    ax.set_title("Crater profiles")
+
+
+def tradeoff(d, ax):
+    cols = d["columns"]
+    wall = [float(r[cols.index("wall_s")]) for r in d["rows"]]
+    err = [abs(float(r[cols.index("change_vs_reference_pct")] or 0)) for r in d["rows"]]
+    labels = [r[0] for r in d["rows"]]
+    ax.loglog(wall, [max(e, 1e-3) for e in err], "o-")
+    for w, e, lab in zip(wall, err, labels):
+        ax.annotate(f"{d['axis']} = {lab}", (w, max(e, 1e-3)), fontsize=7)
+    ax.set_xlabel("wall time [s]")
+    ax.set_ylabel(r"|$R_{rim}$ change vs reference| [%]")
+    ax.set_title("Speed-accuracy trade")
+
+
+def main():
+    data = json.load(open(sys.argv[1]))
+    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    {"scaling": scaling, "attenuation": attenuation, "seismic": seismic, "sound-speed": sound_speed,
+     "profile": profile, "tradeoff": tradeoff}[data["figure"]](data, ax)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(sys.argv[2], dpi=110)
+
+
+if __name__ == "__main__":
+    main()

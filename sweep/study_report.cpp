@@ -1,0 +1,329 @@
+#include "study_report.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "config_reader.hpp"
+#include "database.hpp"
+#include "materials/material.hpp"
+#include "pi_scaling.hpp"
+#include "study.hpp"
+#include "study_store.hpp"
+#include "workdir.hpp"
+
+namespace crater::sweep {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+double PointData::metric(const std::string& name, double fallback) const {
+  const json* n = &result;
+  size_t start = 0;
+  while (start <= name.size()) {
+    const size_t dot = name.find('.', start);
+    const std::string part = name.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (!n->is_object() || !n->contains(part)) return fallback;
+    n = &(*n)[part];
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (n->is_boolean()) return n->get<bool>() ? 1.0 : 0.0;
+  return n->is_number() ? n->get<double>() : fallback;
+}
+
+double experimentalA(const std::string& material) {
+  // Laboratory pi-scaling exponents on the same sands (MODEL.md 7).
+  if (material == "glass" || material == "soda_lime_glass") return -0.19;
+  if (material == "quartz" || material == "quartz_sand") return -0.18;
+  return NAN;
+}
+
+std::vector<PointData> loadPoints(const std::string& study_file, const ViewOptions& o) {
+  const StudySpec spec = loadStudy(study_file, o.overrides);
+  const Workdir wd(o.workdir, study_file, spec.name);
+  if (!fs::exists(wd.database())) throw SceneError(study_file + ": study " + spec.name + " has not been run (no " + wd.database() + ")");
+  db::Database db(wd.database(), db::Database::Mode::ReadOnly);
+  db::StudyStore store(db);
+  const int64_t study = store.findStudy(spec.name, spec.variant());
+  if (study < 0) throw SceneError(study_file + ": study " + spec.name + " has not been run in " + wd.root());
+  auto q = db.prepare("SELECT result_json FROM results WHERE point_id = ?1");
+  std::vector<PointData> out;
+  for (const auto& p : store.points(study)) {
+    if (p.status != "done") continue;
+    q.bind(1, p.id);
+    if (!q.step()) {
+      q.reset();
+      continue;
+    }
+    PointData d;
+    d.id = p.id;
+    d.status = p.status;
+    d.coords = json::parse(p.coords_json);
+    d.scene = json::parse(p.scene_json);
+    d.result = json::parse(q.text(0));
+    d.dir = wd.pointDir(p.id);
+    q.reset();
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+namespace {
+
+std::string fmt(double v, const char* f = "%.4g") {
+  if (!std::isfinite(v)) return "";
+  char b[48];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+std::string pm(double v, double e, const char* f = "%.3f") {
+  if (!std::isfinite(v)) return "";
+  return fmt(v, f) + " ± " + fmt(e, f);
+}
+
+std::string materialOf(const PointData& p) { return p.scene["target"]["material"].get<std::string>(); }
+
+struct MaterialSeries {
+  std::vector<double> pi2, piR, pi4, v, core, cs0;
+  std::vector<std::string> ids;
+};
+
+/// Pi groups of every point, per target material (MODEL.md 7): rho_t is the target's reference
+/// density at the point's porosity, m_p the simulated projectile mass, r_p the scene's radius.
+std::map<std::string, MaterialSeries> piSeries(const std::vector<PointData>& pts) {
+  const MaterialLibrary lib = MaterialLibrary::builtin();
+  std::map<std::string, MaterialSeries> out;
+  for (const auto& p : pts) {
+    const auto& sc = p.scene;
+    if (sc["projectile"].is_null()) continue;
+    const double R = p.metric("crater.rim_radius_m");
+    if (!(R > 0) || p.metric("crater.rim_found", 0) == 0) continue;
+    const Material t = lib.resolve(sc["target"]["material"].get<std::string>(), sc["target"]["porosity"].get<double>(),
+                                   sc["target"]["poisson"].get<double>(), "target.material");
+    const Material pr = lib.resolve(sc["projectile"]["material"].get<std::string>(), "projectile.material");
+    const double v = sc["projectile"]["speed"].get<double>();
+    const auto g = analysis::piGroups(R, t.referenceDensity(), p.metric("projectile.mass_kg"), sc["gravity"].get<double>(),
+                                      sc["projectile"]["radius"].get<double>(), v, pr.referenceDensity());
+    auto& s = out[materialOf(p)];
+    s.pi2.push_back(g.pi_2);
+    s.piR.push_back(g.pi_R);
+    s.pi4.push_back(g.pi_4);
+    s.v.push_back(v);
+    s.core.push_back(p.metric("diagnostics.core_pressure.peak_over_P0"));
+    s.cs0.push_back(p.metric("diagnostics.core_pressure.c_s0_m_s"));
+    s.ids.push_back(p.id);
+  }
+  return out;
+}
+
+std::string convergenceAxis(const std::vector<PointData>& pts, const std::string& axis) {
+  if (!axis.empty()) return axis;
+  std::set<double> h, r;
+  for (const auto& p : pts) {
+    h.insert(p.scene["resolution"]["h"].get<double>());
+    if (p.scene["target"].contains("radius") && p.scene["target"]["radius"].is_number())
+      r.insert(p.scene["target"]["radius"].get<double>());
+  }
+  return r.size() > h.size() ? "target.radius" : "resolution.h";
+}
+
+}  // namespace
+
+Table reportTable(const std::string& table, const std::vector<PointData>& pts, const std::string& axis) {
+  Table t;
+  if (table == "runs") {
+    t.header = {"run", "material", "v_imp_m_s", "R_rim_cm", "d_c_cm", "alpha", "B", "core_P_over_P0", "particles",
+                "wall_s"};
+    for (const auto& p : pts)
+      t.rows.push_back({p.id.substr(0, 8), materialOf(p),
+                        p.scene["projectile"].is_null() ? "" : fmt(p.scene["projectile"]["speed"].get<double>()),
+                        fmt(100 * p.metric("crater.rim_radius_m"), "%.3f"), fmt(100 * p.metric("crater.depth_m"), "%.3f"),
+                        fmt(p.metric("diagnostics.attenuation.alpha"), "%.3f"), fmt(p.metric("diagnostics.attenuation.B"), "%.3f"),
+                        fmt(p.metric("diagnostics.core_pressure.peak_over_P0"), "%.4g"), fmt(p.metric("run.particles"), "%.0f"),
+                        fmt(p.metric("run.wall_s"), "%.1f")});
+  } else if (table == "scaling") {
+    t.header = {"material", "points", "a", "a_experiment", "mu", "b", "mu/(3(2+mu))", "C0", "A_core", "beta_core"};
+    for (const auto& [mat, s] : piSeries(pts)) {
+      std::set<double> speeds(s.v.begin(), s.v.end());
+      if (speeds.size() < 2) {
+        t.rows.push_back({mat, std::to_string(s.v.size()), "(needs 2+ speeds)", fmt(experimentalA(mat), "%.2f")});
+        continue;
+      }
+      double pi4 = 0.0;
+      for (double q : s.pi4) pi4 += q / double(s.pi4.size());
+      const auto f = analysis::fitPiScaling(s.pi2, s.piR, pi4);
+      std::string A = "", beta = "";
+      std::vector<double> x, y;
+      for (size_t i = 0; i < s.v.size(); ++i)
+        if (s.core[i] > 0 && s.cs0[i] > 0) {
+          x.push_back(s.v[i] / s.cs0[i]);
+          y.push_back(s.core[i]);
+        }
+      if (x.size() >= 2) {
+        const auto c = analysis::fitPowerLaw(x, y);  // P/P_0 = A (v/c_s0)^beta (MODEL.md 6)
+        A = fmt(c.coefficient(), "%.4g");
+        beta = pm(c.exponent, c.se_exponent);
+      }
+      t.rows.push_back({mat, std::to_string(f.n), pm(f.a, f.se_a), fmt(experimentalA(mat), "%.2f"), pm(f.mu, f.se_mu),
+                        pm(f.b, f.se_b, "%.4f"), fmt(f.mu / (3 * (2 + f.mu)), "%.4f"),
+                        fmt(f.C0, "%.4g") + " (±" + fmt(f.se_log10_C0, "%.2f") + " dex)", A, beta});
+    }
+  } else if (table == "convergence") {
+    const std::string ax = convergenceAxis(pts, axis);
+    const bool by_h = ax == "resolution.h";
+    std::vector<const PointData*> v;
+    for (const auto& p : pts) v.push_back(&p);
+    auto key = [&](const PointData* p) { return valueAt(p->scene, ax).is_number() ? valueAt(p->scene, ax).get<double>() : NAN; };
+    std::sort(v.begin(), v.end(), [&](auto* a, auto* b) { return key(a) < key(b); });
+    // Reference: the finest run (smallest h) or the largest target.
+    const PointData* ref = v.empty() ? nullptr : (by_h ? v.front() : v.back());
+    t.header = {ax, "R_rim_cm", "change_vs_reference_pct", "d_c_cm", "particles", "steps", "wall_s", "reference"};
+    for (const auto* p : v) {
+      const double R = p->metric("crater.rim_radius_m"), R0 = ref->metric("crater.rim_radius_m");
+      t.rows.push_back({fmt(key(p), "%.5g"), fmt(100 * R, "%.3f"), fmt(100 * (R - R0) / R0, "%+.1f"),
+                        fmt(100 * p->metric("crater.depth_m"), "%.3f"), fmt(p->metric("run.particles"), "%.0f"),
+                        fmt(p->metric("run.steps"), "%.0f"), fmt(p->metric("run.wall_s"), "%.1f"), p == ref ? "yes" : ""});
+    }
+  } else if (table == "porosity-poisson") {
+    t.header = {"material", "porosity", "poisson", "R_rim_cm", "d_c_cm"};
+    for (const auto& p : pts)
+      t.rows.push_back({materialOf(p), fmt(p.scene["target"]["porosity"].get<double>()),
+                        fmt(p.scene["target"]["poisson"].get<double>()), fmt(100 * p.metric("crater.rim_radius_m"), "%.3f"),
+                        fmt(100 * p.metric("crater.depth_m"), "%.3f")});
+  } else {
+    throw SceneError("--table " + table + ": expected runs, scaling, convergence or porosity-poisson");
+  }
+  return t;
+}
+
+json figureData(const std::string& figure, const std::vector<PointData>& pts, const std::string& axis) {
+  json d = {{"figure", figure}};
+  if (figure == "scaling") {
+    json mats = json::array();
+    for (const auto& [mat, s] : piSeries(pts)) {
+      json m = {{"material", mat}, {"pi_2", s.pi2}, {"pi_R", s.piR}, {"a_experiment", experimentalA(mat)}};
+      std::set<double> speeds(s.v.begin(), s.v.end());
+      if (speeds.size() >= 2) {
+        const auto f = analysis::fitPowerLaw(s.pi2, s.piR);
+        m["fit"] = {{"a", f.exponent}, {"log10_K", f.log10_coefficient}, {"se_a", f.se_exponent}};
+      }
+      mats.push_back(m);
+    }
+    d["materials"] = mats;
+  } else if (figure == "attenuation") {
+    json runs = json::array();
+    for (const auto& p : pts) {
+      if (!fs::exists(p.dir + "/attenuation.csv")) continue;
+      runs.push_back({{"label", materialOf(p) + " " + fmt(p.scene["projectile"]["speed"].get<double>()) + " m/s"},
+                      {"csv", p.dir + "/attenuation.csv"},
+                      {"alpha", p.metric("diagnostics.attenuation.alpha")}, {"B", p.metric("diagnostics.attenuation.B")}});
+    }
+    d["runs"] = runs;
+  } else if (figure == "seismic") {
+    json runs = json::array();
+    for (const auto& p : pts) {
+      const json& pk = p.result["diagnostics"]["peak_vertical_acceleration"];
+      json r = {{"label", materialOf(p) + " " + fmt(p.scene["projectile"]["speed"].get<double>()) + " m/s"},
+                {"curve", pk.value("curve", json::array())}, {"depth_m", pk.value("depth_m", 0.0)}};
+      if (pk.contains("fit")) r["fit"] = pk["fit"];
+      runs.push_back(r);
+    }
+    d["runs"] = runs;
+  } else if (figure == "sound-speed") {
+    const MaterialLibrary lib = MaterialLibrary::builtin();
+    json mats = json::array();
+    std::set<std::string> seen;
+    for (const std::string name : {"glass", "quartz"}) {
+      const Material m = lib.resolve(name, 0.4, 0.25, "material");
+      json P = json::array(), vp = json::array(), vs = json::array();
+      for (double lp = 1.0; lp <= 8.0001; lp += 0.1) {
+        const double pr = std::pow(10.0, lp);
+        P.push_back(pr);
+        vp.push_back(m.granular.vp(pr));
+        vs.push_back(m.granular.vs(pr));
+      }
+      mats.push_back({{"material", name}, {"porosity", 0.4}, {"poisson", 0.25}, {"P_pa", P}, {"vp", vp}, {"vs", vs}});
+    }
+    d["materials"] = mats;
+  } else if (figure == "profile") {
+    json runs = json::array();
+    for (const auto& p : pts)
+      runs.push_back({{"label", p.coords.dump()}, {"csv", p.dir + "/profile.csv"},
+                      {"R_rim_m", p.metric("crater.rim_radius_m")}});
+    d["runs"] = runs;
+  } else if (figure == "tradeoff") {
+    const Table t = reportTable("convergence", pts, axis);
+    json rows = json::array();
+    for (const auto& r : t.rows) rows.push_back(r);
+    d["axis"] = t.header[0];
+    d["columns"] = t.header;
+    d["rows"] = rows;
+  } else {
+    throw SceneError("--figure " + figure + ": expected scaling, attenuation, seismic, sound-speed, profile or tradeoff");
+  }
+  return d;
+}
+
+namespace {
+
+std::string plotScript() {
+  if (const char* env = std::getenv("CRATERLAB_PLOT_SCRIPT")) return env;
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n > 0) {
+    self[n] = '\0';
+    const fs::path dir = fs::path(self).parent_path();
+    for (const fs::path& p : {dir / "plot_study.py", dir / ".." / ".." / "analysis" / "plot_study.py",
+                              dir / ".." / "share" / "craterlab" / "plot_study.py"})
+      if (fs::exists(p)) return fs::canonical(p).string();
+  }
+  return CRATERLAB_ANALYSIS_DIR "/plot_study.py";
+}
+
+int drawFigure(const json& data, const std::string& out) {
+  const std::string tmp = out + ".data.json";
+  writeTextAtomic(tmp, data.dump());
+  // Debian's matplotlib lives with /usr/bin/python3 (a pyenv python3 may come first on PATH).
+  const std::string py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string script = plotScript();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl(py.c_str(), py.c_str(), script.c_str(), tmp.c_str(), out.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int st = 0;
+  waitpid(pid, &st, 0);
+  fs::remove(tmp);
+  const int rc = WIFEXITED(st) ? WEXITSTATUS(st) : 1;
+  if (rc != 0) std::fprintf(stderr, "sweep: plotting %s failed (exit %d; needs python3-matplotlib)\n", out.c_str(), rc);
+  return rc;
+}
+
+}  // namespace
+
+int runReport(const std::string& study_file, const std::string& table, const ViewOptions& o,
+              const std::string& figures_dir, const std::string& axis) {
+  const auto pts = loadPoints(study_file, o);
+  std::cout << reportTable(table, pts, axis).render(o.format);
+  if (!figures_dir.empty()) {
+    fs::create_directories(figures_dir);
+    for (const std::string f : {"scaling", "attenuation", "seismic", "sound-speed", "profile", "tradeoff"})
+      if (drawFigure(figureData(f, pts, axis), figures_dir + "/" + f + ".png") != 0) return 1;
+  }
+  return 0;
+}
+
+int runPlot(const std::string& study_file, const std::string& figure, const std::string& out, const ViewOptions& o,
+            const std::string& axis) {
+  const auto pts = loadPoints(study_file, o);
+  return drawFigure(figureData(figure, pts, axis), out);
+}
+
+}  // namespace crater::sweep
