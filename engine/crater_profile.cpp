@@ -35,6 +35,45 @@ SurfaceProfile surfaceProfile(const Particles& P, const std::vector<int>& neighb
   return prof;
 }
 
+CraterPlanform measurePlanform(const Particles& P, const std::vector<int>& neighbours, const ProfileOptions& o,
+                               double level, bool mirror_x, bool mirror_y) {
+  const long n = long(std::ceil(o.r_max / o.bin));
+  const long ny0 = mirror_y ? 0 : -n;
+  const size_t nx = size_t(2 * n), ny = size_t(n - ny0);
+  std::vector<std::vector<double>> col(nx * ny);
+  for (size_t i = 0; i < P.size(); ++i) {
+    if (P.body[i] != kTarget || P.fixed[i] || neighbours[i] < o.min_neighbours) continue;
+    const long ix = long(std::floor(P.x[i].x() / o.bin)) + n, iy = long(std::floor(P.x[i].y() / o.bin)) - ny0;
+    if (ix < 0 || iy < 0 || ix >= long(nx) || iy >= long(ny)) continue;
+    col[size_t(ix) * ny + size_t(iy)].push_back(P.x[i].z());
+  }
+  CraterPlanform pf;
+  double xmin = 1e30, xmax = -1e30, ymin = 1e30, ymax = -1e30;
+  for (size_t ix = 0; ix < nx; ++ix)
+    for (size_t iy = 0; iy < ny; ++iy) {
+      auto& c = col[ix * ny + iy];
+      if (c.empty()) continue;
+      const double xc = (double(long(ix) - n) + 0.5) * o.bin, yc = (double(long(iy) + ny0) + 0.5) * o.bin;
+      if (std::hypot(xc, yc) > 0.9 * o.r_max) continue;  // away from the container wall
+      std::sort(c.begin(), c.end(), std::greater<double>());
+      size_t k = 0;
+      while (k + 1 < c.size() && c[k] - c[k + 1] > o.max_gap) ++k;
+      if (c[k] >= level - 0.5 * o.bin) continue;
+      ++pf.cells;
+      xmin = std::min(xmin, xc); xmax = std::max(xmax, xc);
+      ymin = std::min(ymin, yc); ymax = std::max(ymax, yc);
+    }
+  if (pf.cells == 0) return pf;
+  pf.found = true;
+  pf.x_min = xmin - 0.5 * o.bin;
+  pf.x_max = xmax + 0.5 * o.bin;
+  if (mirror_x) pf.x_min = -pf.x_max;
+  pf.downrange = pf.x_max - pf.x_min;
+  pf.y_max = std::max(std::abs(ymin), std::abs(ymax)) + 0.5 * o.bin;
+  pf.crossrange = mirror_y ? 2.0 * (ymax + 0.5 * o.bin) : (ymax - ymin) + o.bin;
+  return pf;
+}
+
 CraterMetrics measureCrater(const SurfaceProfile& initial, const SurfaceProfile& fin) {
   CraterMetrics m;
   const size_t n = std::min(initial.z.size(), fin.z.size());
@@ -57,7 +96,9 @@ CraterMetrics measureCrater(const SurfaceProfile& initial, const SurfaceProfile&
   if (best > 0 && best + 1 < n && std::isfinite(fin.z[best - 1]) && std::isfinite(fin.z[best + 1])) {
     const double a = fin.z[best - 1], b = fin.z[best], c = fin.z[best + 1];
     const double den = a - 2 * b + c;
-    if (den < 0) rr += 0.5 * fin.bin * (a - c) / den;
+    // Only when the bin is a true local maximum (a neighbour may lie outside the searched range
+    // and be higher); the vertex then lies within half a bin.
+    if (den < 0 && a <= b && c <= b) rr += std::clamp(0.5 * fin.bin * (a - c) / den, -0.5 * fin.bin, 0.5 * fin.bin);
   }
   double lowest = std::numeric_limits<double>::infinity();
   for (size_t b = 0; b <= best; ++b)

@@ -29,6 +29,19 @@ struct ProfileOptions {
   double max_gap = 0.0;        ///< a particle above a vertical gap larger than this is airborne
 };
 
+/// Plan view of the crater (3d): the cells of an h-wide horizontal grid whose surface lies more
+/// than h/2 below the pre-impact level, and their extents along x (downrange of an oblique
+/// impact) and y (crossrange). Mirror planes at x = 0 or y = 0 double the extent across them.
+struct CraterPlanform {
+  double downrange = 0.0, crossrange = 0.0;  ///< full extents [m]
+  double x_min = 0.0, x_max = 0.0;           ///< downrange limits relative to the impact point [m]
+  double y_max = 0.0;                        ///< crossrange half-extent [m]
+  int cells = 0;
+  bool found = false;
+};
+CraterPlanform measurePlanform(const Particles& P, const std::vector<int>& neighbours, const ProfileOptions& o,
+                               double level, bool mirror_x, bool mirror_y);
+
 /// The surface of the target (non-fixed target particles) as a function of horizontal distance.
 SurfaceProfile surfaceProfile(const Particles& P, const std::vector<int>& neighbours, const ProfileOptions& o);
 /// Rim and depth of the final profile relative to the pre-impact profile.

@@ -187,6 +187,7 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
       const size_t i = packed_src_[ki];
       const NeighbourData& a = packed_[ki];
       double A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // sum V_j (v_j - v_i) (x) gradW
+      double B[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // sum m_j (v_j - v_i) (x) gradW
       double M[6] = {0, 0, 0, 0, 0, 0};                   // sum V_j gradW (x) (x_j - x_i): xx yy zz xy xz yz
       double ax = 0, ay = 0, az = 0, du = 0, mu_max = 0;
       int count = 0;
@@ -206,6 +207,10 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
           A[0][0] += Vj * dvx * gx; A[0][1] += Vj * dvx * gy; A[0][2] += Vj * dvx * gz;
           A[1][0] += Vj * dvy * gx; A[1][1] += Vj * dvy * gy; A[1][2] += Vj * dvy * gz;
           A[2][0] += Vj * dvz * gx; A[2][1] += Vj * dvz * gy; A[2][2] += Vj * dvz * gz;
+          const double mB = b.m;
+          B[0][0] += mB * dvx * gx; B[0][1] += mB * dvx * gy; B[0][2] += mB * dvx * gz;
+          B[1][0] += mB * dvy * gx; B[1][1] += mB * dvy * gy; B[1][2] += mB * dvy * gz;
+          B[2][0] += mB * dvz * gx; B[2][1] += mB * dvz * gy; B[2][2] += mB * dvz * gz;
           const double VF = -Vj * F;  // gradW (x) (x_j - x_i) = -F dx (x) dx
           M[0] += VF * dx * dx; M[1] += VF * dy * dy; M[2] += VF * dz * dz;
           M[3] += VF * dx * dy; M[4] += VF * dx * dz; M[5] += VF * dy * dz;
@@ -260,9 +265,15 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
       const Mat3& S = P.S[i];
       out.dS[i] = 2.0 * eos_.G[i] * (eps - eps.trace() / 3.0 * Mat3::Identity()) + S * Rot.transpose() + Rot * S;
 
-      // Energy: deviatoric work with the plain gradient, plus the hoop pressure work in rz.
-      const Mat3 Asym = 0.5 * (Ap + Ap.transpose());
-      out.du[i] = du + S.cwiseProduct(Asym).sum() / rho - (rz ? eos_.p[i] / rho * hoop : 0.0);
+      // Energy: the deviatoric work in the pair form that is the exact counterpart of the S_i
+      // term of the momentum sum, (1/rho_i^2) sum_j m_j S_i : (v_j - v_i) (x) grad_i W, so that
+      // the semi-discrete budget closes (a volume-weighted S : grad v / rho does not where
+      // neighbour densities differ); plus the hoop work in rz.
+      double sB = 0.0;
+      for (int x = 0; x < 3; ++x)
+        for (int y = 0; y < 3; ++y) sB += S(x, y) * B[x][y];
+      out.du[i] = du + sB / (rho * rho) +
+                  (rz ? (S(1, 1) / rho * hoop - eos_.p[i] / rho * hoop) : 0.0);
 
       Vec3 acc(ax, ay, az);
       if (rz) {

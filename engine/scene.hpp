@@ -43,7 +43,8 @@ struct RunSpec {
   double cfl = 0.5;
   double energy_interval = 0.0; ///< 0: automatic (end_time / 500)
   int snapshots = 0;            ///< VTU snapshots over the run (0: none)
-  bool auto_end = false;        ///< stop once the crater has stopped growing
+  /// Stop once the crater has stopped growing (Simulation::autoEndCheck), end_time a ceiling.
+  bool auto_end = false;
   /// Every this many steps the neighbour list is rebuilt and (in `crater run`) a checkpoint is
   /// written. The rebuild happens whether or not a checkpoint is written, so a run resumed from
   /// a checkpoint is bit-identical to an uninterrupted one (0: never).

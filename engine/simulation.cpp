@@ -111,6 +111,8 @@ void Simulation::strike() {
   energy_.clear();
   next_energy_ = 0.0;
   segment_ = 1;
+  auto_ = AutoEnd{};
+  auto_.next_check = scene_.run.end_time / 100.0;
   diag_.start(P_, ev_);
   recordEnergy();
 }
@@ -150,9 +152,10 @@ double Simulation::step(double dt_max) {
 void Simulation::runUntil(double t_end, bool progress) {
   Progress bar("crater", progress && isatty(2));
   const long every = scene_.run.checkpoint_steps;
-  while (t_ < t_end * (1.0 - 1e-12)) {
+  while (t_ < t_end * (1.0 - 1e-12) && !auto_.stopped) {
     step(t_end - t_);
     if (t_ >= next_energy_) recordEnergy();
+    if (scene_.run.auto_end && t_ >= auto_.next_check) autoEndCheck();
     if (every > 0 && steps_ % every == 0) {
       ev_.invalidate();  // the same rebuild in resumed and uninterrupted runs
       if (!checkpoint_file_.empty()) saveCheckpoint(checkpoint_file_);
@@ -164,6 +167,22 @@ void Simulation::runUntil(double t_end, bool progress) {
     recordEnergy();
     next_energy_ = keep;  // a record at a segment end does not shift the regular cadence
   }
+}
+
+void Simulation::autoEndCheck() {
+  auto_.next_check += scene_.run.end_time / 100.0;
+  double ke = 0.0;  // serial sum in particle order
+  for (size_t i = 0; i < P_.size(); ++i)
+    if (P_.body[i] == kTarget && !P_.fixed[i]) ke += 0.5 * P_.mass[i] * P_.v[i].squaredNorm();
+  auto_.kinetic_fraction = impact_energy_ > 0 ? ke / impact_energy_ : 0.0;
+  const CraterMetrics c = crater();
+  const double R = c.found ? c.rim_radius : 0.0, d = c.found ? c.depth : 0.0;
+  const bool same = auto_.last_R >= 0.0 && std::abs(R - auto_.last_R) <= 0.5 * scene_.h &&
+                    std::abs(d - auto_.last_d) <= 0.5 * scene_.h;
+  auto_.stable = same ? auto_.stable + 1 : 0;
+  auto_.last_R = R;
+  auto_.last_d = d;
+  if (auto_.kinetic_fraction < kKineticFraction && auto_.stable >= kStableChecks) auto_.stopped = true;
 }
 
 // ---- checkpoints ----
@@ -181,6 +200,7 @@ void Simulation::saveCheckpoint(const std::string& file) const {
   w.put(next_energy_); w.put(segment_); w.put(settle_wall_); w.put(attempts_);
   w.put(wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - attempt_start_).count());
   w.put(watch_);
+  w.put(auto_);
   w.put(energy_);
   w.put(initial_profile_.bin); w.put(initial_profile_.r); w.put(initial_profile_.z);
   w.put(P_.x); w.put(P_.v); w.put(P_.rho); w.put(P_.u); w.put(P_.S); w.put(P_.mass);
@@ -204,6 +224,7 @@ bool Simulation::loadCheckpoint(const std::string& file) {
   r.get(t_); r.get(steps_); r.get(settle_time_); r.get(impact_energy_); r.get(wall_internal0_);
   r.get(next_energy_); r.get(segment_); r.get(settle_wall_); r.get(attempts_); r.get(wall_before_);
   r.get(watch_);
+  r.get(auto_);
   r.get(energy_);
   r.get(initial_profile_.bin); r.get(initial_profile_.r); r.get(initial_profile_.z);
   Particles P;
@@ -282,7 +303,7 @@ nlohmann::json Simulation::run(const RunOptions& o) {
 
   const double t_end = scene_.run.end_time;
   const int segments = std::max(nsnap, 1);
-  for (; segment_ <= segments; ++segment_) {
+  for (; segment_ <= segments && !auto_.stopped; ++segment_) {
     runUntil(t_end * segment_ / segments, o.progress);
     if (nsnap > 0) snapshot(segment_);
   }
@@ -320,6 +341,17 @@ nlohmann::json Simulation::run(const RunOptions& o) {
   res["scene"] = scene_.resolved();
   res["crater"] = {{"rim_radius_m", cm.rim_radius}, {"depth_m", cm.depth}, {"rim_height_m", cm.rim_height},
                    {"floor_m", cm.floor_z}, {"rim_found", cm.found}};
+  if (scene_.geometry == Geometry::ThreeD) {
+    double level = 0.0;
+    int cnt = 0;
+    for (double z : initial_profile_.z)
+      if (std::isfinite(z)) { level += z; ++cnt; }
+    const CraterPlanform pf =
+        measurePlanform(P_, ev_.neighbourCounts(), profileOptions(), cnt ? level / cnt : 0.0, scene_.symmetry_x, scene_.symmetry_y);
+    res["crater"]["planform"] = {{"found", pf.found}, {"downrange_m", pf.downrange}, {"crossrange_m", pf.crossrange},
+                                 {"x_min_m", pf.x_min}, {"x_max_m", pf.x_max}, {"cells", pf.cells},
+                                 {"elongation", pf.crossrange > 0 ? pf.downrange / pf.crossrange : 0.0}};
+  }
   res["projectile"] = {{"mass_kg", projectileMass()}, {"particles", proj}, {"impact_energy_J", impact_energy_}};
   res["run"] = {{"particles", P_.size()},
                 {"moving_particles", moving},
@@ -330,7 +362,12 @@ nlohmann::json Simulation::run(const RunOptions& o) {
                 {"settle_wall_s", settle_wall},
                 {"settle_time_s", settle_time_},
                 {"t_end_s", t_},
-                {"stop_reason", "end_time"},
+                {"stop_reason", auto_.stopped ? "crater_stopped_growing" : "end_time"},
+                {"auto_end", {{"enabled", scene_.run.auto_end},
+                              {"rule", "R_rim and d_c within h/2 over 10 checks of end_time/100 in a row, and target "
+                                       "kinetic energy < 5% of the impact energy"},
+                              {"kinetic_fraction_last", auto_.kinetic_fraction},
+                              {"stable_checks", auto_.stable}}},
                 {"resumed", attempts_ > 1},
                 {"engine_processes", attempts_},
                 {"escaped_particles", escapedParticles()},

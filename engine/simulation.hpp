@@ -47,6 +47,8 @@ class Simulation {
   /// run.checkpoint_steps steps the neighbour list is rebuilt and, if a checkpoint file is set,
   /// the state is saved there.
   void runUntil(double t_end, bool progress);
+  /// True once run.auto_end has decided that the crater stopped growing.
+  bool stopped() const { return auto_.stopped; }
   /// Where runUntil saves checkpoints ("" : nowhere).
   void setCheckpointFile(std::string file) { checkpoint_file_ = std::move(file); }
   /// Save the whole run state (atomically) / restore it. load returns false, changing nothing,
@@ -92,6 +94,20 @@ class Simulation {
   ImpactDiagnostics diag_;
   std::vector<EnergyBudget> energy_;
   double next_energy_ = 0.0;   ///< time of the next energy record
+  /// Automatic end (run.auto_end): every end_time / 100 the rim radius, the crater depth and the
+  /// target's kinetic energy are checked; the run stops once R_rim and d_c have each stayed
+  /// within h/2 of the previous check for kStableChecks checks in a row (a tenth of end_time)
+  /// and the kinetic energy is below kKineticFraction of the impact energy. (Elastic ringing in
+  /// the container keeps a few percent of the impact energy moving long after the crater is
+  /// done: measured 2.5% at 0.3 s in the 6 cm quick target, so a stricter energy test never ends.)
+  struct AutoEnd {
+    double next_check = 0.0, last_R = -1.0, last_d = -1.0, kinetic_fraction = 1.0;
+    int stable = 0;
+    bool stopped = false;
+  } auto_;
+  static constexpr double kKineticFraction = 0.05;
+  static constexpr int kStableChecks = 10;
+  void autoEndCheck();
   int segment_ = 1;            ///< snapshot segment being run (1..snapshots, or 1)
   double wall_before_ = 0.0;   ///< wall time of earlier attempts (resumed runs) [s]
   double settle_wall_ = 0.0;   ///< wall time of the settling [s]

@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   auto* query = app.add_subcommand("query", "run read-only SQL on the study's database (views: study_points_v, study_metrics)");
   common(query);
   query->add_option("sql", sql, "SQL")->required();
-  query->add_option("--format", format, "table, csv or json")->check(CLI::IsMember({"table", "csv", "json"}));
+  query->add_option("--format", format, "table, csv, json or md")->check(CLI::IsMember({"table", "csv", "json", "md"}));
   auto* expand = app.add_subcommand("expand", "list the study's distinct points without running anything");
   common(expand);
   std::string table = "runs", figure, out, figures, axis;
