@@ -177,11 +177,16 @@ void Simulation::autoEndCheck() {
   auto_.kinetic_fraction = impact_energy_ > 0 ? ke / impact_energy_ : 0.0;
   const CraterMetrics c = crater();
   const double R = c.found ? c.rim_radius : 0.0, d = c.found ? c.depth : 0.0;
+  // Against the values at the start of the current window, so that slow growth accumulates.
   const bool same = auto_.last_R >= 0.0 && std::abs(R - auto_.last_R) <= 0.5 * scene_.h &&
                     std::abs(d - auto_.last_d) <= 0.5 * scene_.h;
-  auto_.stable = same ? auto_.stable + 1 : 0;
-  auto_.last_R = R;
-  auto_.last_d = d;
+  if (same) {
+    ++auto_.stable;
+  } else {
+    auto_.stable = 0;
+    auto_.last_R = R;
+    auto_.last_d = d;
+  }
   if (auto_.kinetic_fraction < kKineticFraction && auto_.stable >= kStableChecks) auto_.stopped = true;
 }
 
@@ -364,8 +369,8 @@ nlohmann::json Simulation::run(const RunOptions& o) {
                 {"t_end_s", t_},
                 {"stop_reason", auto_.stopped ? "crater_stopped_growing" : "end_time"},
                 {"auto_end", {{"enabled", scene_.run.auto_end},
-                              {"rule", "R_rim and d_c within h/2 over 10 checks of end_time/100 in a row, and target "
-                                       "kinetic energy < 5% of the impact energy"},
+                              {"rule", "R_rim and d_c within h/2 of their values at the start of a window of 10 checks "
+                                       "(end_time/100 apart), and target kinetic energy < 5% of the impact energy"},
                               {"kinetic_fraction_last", auto_.kinetic_fraction},
                               {"stable_checks", auto_.stable}}},
                 {"resumed", attempts_ > 1},

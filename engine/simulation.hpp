@@ -96,12 +96,12 @@ class Simulation {
   double next_energy_ = 0.0;   ///< time of the next energy record
   /// Automatic end (run.auto_end): every end_time / 100 the rim radius, the crater depth and the
   /// target's kinetic energy are checked; the run stops once R_rim and d_c have each stayed
-  /// within h/2 of the previous check for kStableChecks checks in a row (a tenth of end_time)
+  /// within h/2 of their values at the start of a window of kStableChecks checks (a tenth of end_time)
   /// and the kinetic energy is below kKineticFraction of the impact energy. (Elastic ringing in
   /// the container keeps a few percent of the impact energy moving long after the crater is
   /// done: measured 2.5% at 0.3 s in the 6 cm quick target, so a stricter energy test never ends.)
   struct AutoEnd {
-    double next_check = 0.0, last_R = -1.0, last_d = -1.0, kinetic_fraction = 1.0;
+    double next_check = 0.0, last_R = -1.0, last_d = -1.0, kinetic_fraction = 1.0;  ///< last_*: window start
     int stable = 0;
     bool stopped = false;
   } auto_;

@@ -77,3 +77,22 @@ TEST(CraterCli, SoundSpeedMatchesTheGranularLaw) {
   EXPECT_GT(j["vp_m_s"].get<double>(), 300.0);
   EXPECT_LT(j["vp_m_s"].get<double>(), 1000.0);
 }
+
+TEST(AutoEnd, StopsWhenNothingChangesAndSaysWhy) {
+  // An unstruck target: no crater and no motion, so the automatic end (run.auto_end) stops it
+  // after ten unchanged checks of end_time / 100, long before the end time, and says why.
+  const auto dir = std::filesystem::temp_directory_path() / ("crater_autoend_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "scene.json") << R"({ "geometry": "3d", "projectile": null,
+    "target": { "shape": "hemisphere", "radius": 0.03, "material": "quartz" },
+    "resolution": { "h": 0.005 }, "run": { "end_time": 0.05, "auto_end": true } })";
+  const std::string cmd = std::string(CRATER_BIN) + " run " + (dir / "scene.json").string() + " --out " +
+                          (dir / "out").string() + " --quiet --threads 1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream in(dir / "out" / "result.json");
+  const auto r = nlohmann::json::parse(in);
+  EXPECT_EQ(r["run"]["stop_reason"].get<std::string>(), "crater_stopped_growing");
+  EXPECT_NEAR(r["run"]["t_end_s"].get<double>(), 11 * 0.0005, 0.0006);  // 11 checks of end_time / 100
+  EXPECT_GE(r["run"]["auto_end"]["stable_checks"].get<int>(), 10);
+  std::filesystem::remove_all(dir);
+}

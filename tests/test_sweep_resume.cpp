@@ -123,5 +123,34 @@ TEST(SweepResume, KilledDriverAndEngineLoseAndDuplicateNothing) {
   EXPECT_EQ(again.status, 0);
   EXPECT_NE(again.output.find("4 of 4 points done"), std::string::npos) << again.output;
   EXPECT_EQ(count(db_file, "SELECT COUNT(*) FROM attempts WHERE state = 'done'"), 4);
+
+  // ---- reports and figures from the finished database ----
+  const std::string base = std::string(SWEEP_BIN) + " report " + (d / "small.json").string() + " --workdir " + work.string();
+  const auto runs = runCommand(base + " --table runs --format csv");
+  ASSERT_EQ(runs.status, 0) << runs.output;
+  EXPECT_EQ(std::count(runs.output.begin(), runs.output.end(), '\n'), 5) << runs.output;  // header + 4 runs
+  const auto scaling = runCommand(base + " --table scaling --format csv");
+  ASSERT_EQ(scaling.status, 0) << scaling.output;
+  // One row per material; b (column 6) equals mu / (3 (2 + mu)) (column 7), MODEL.md 7.
+  std::istringstream rows(scaling.output);
+  std::string line;
+  std::getline(rows, line);
+  int materials = 0;
+  while (std::getline(rows, line)) {
+    std::vector<std::string> c;
+    std::stringstream ls(line);
+    for (std::string f; std::getline(ls, f, ',');) c.push_back(f);
+    ASSERT_GE(c.size(), 7u) << line;
+    EXPECT_EQ(c[5].substr(0, c[5].find(' ')), c[6]) << line;
+    ++materials;
+  }
+  EXPECT_EQ(materials, 2);
+  EXPECT_EQ(runCommand(base + " --table porosity-poisson --format tex").status, 0);
+  if (fs::exists("/usr/bin/python3") && runCommand("/usr/bin/python3 -c 'import matplotlib'").status == 0) {
+    const auto plot = runCommand(std::string(SWEEP_BIN) + " plot " + (d / "small.json").string() + " --workdir " +
+                                 work.string() + " --figure scaling --out " + (d / "scaling.png").string());
+    EXPECT_EQ(plot.status, 0) << plot.output;
+    EXPECT_GT(fs::file_size(d / "scaling.png"), 1000u);
+  }
   fs::remove_all(d);
 }
