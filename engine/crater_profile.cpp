@@ -32,6 +32,17 @@ SurfaceProfile surfaceProfile(const Particles& P, const std::vector<int>& neighb
     while (k + 1 < c.size() && c[k] - c[k + 1] > o.max_gap) ++k;
     prof.z[b] = c[k];
   }
+  // A bin standing more than two bin widths above both neighbours is steeper than 63 degrees on
+  // both sides: no resting sand heap is (the angle of repose is about 35 degrees). It is a column
+  // still in flight (e.g. the central jet) and is not part of the surface.
+  std::vector<double> z = prof.z;
+  for (size_t b = 0; b < nb; ++b) {
+    if (!std::isfinite(z[b])) continue;
+    double nbr = -std::numeric_limits<double>::infinity();
+    if (b > 0 && std::isfinite(z[b - 1])) nbr = std::max(nbr, z[b - 1]);
+    if (b + 1 < nb && std::isfinite(z[b + 1])) nbr = std::max(nbr, z[b + 1]);
+    if (std::isfinite(nbr) && z[b] - nbr > 2.0 * o.bin) prof.z[b] = std::numeric_limits<double>::quiet_NaN();
+  }
   return prof;
 }
 

@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
   run->add_option("scene", ra.scene, "scene file (JSON)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", ra.out, "output folder")->required();
   run->add_option("--threads", ra.threads, "OpenMP threads (0: default)")->check(CLI::Range(0, 1024));
-  run->add_option("--set", ra.set, "override a scene field: FIELD.PATH=VALUE (repeatable)");
+  run->add_option("--set", ra.set, "override a scene field: FIELD.PATH=VALUE (repeatable)")->allow_extra_args(false);
   run->add_flag("--quiet", ra.quiet, "no progress line or summary");
   run->add_flag("--resume", ra.resume,
                 "continue from OUT/checkpoint.bin if it belongs to this scene (bit-identical to an uninterrupted run)");

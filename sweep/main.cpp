@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   auto common = [&](CLI::App* c) {
     c->add_option("study", study, "study file (JSON)")->required()->check(CLI::ExistingFile);
     c->add_option("--workdir", workdir, "results folder (default: beside the study file, named after the study)");
-    c->add_option("--set", sets, "override a scene field for every point: FIELD.PATH=VALUE (repeatable)");
+    c->add_option("--set", sets, "override a scene field for every point: FIELD.PATH=VALUE (repeatable)")->allow_extra_args(false);
   };
   auto* run = app.add_subcommand("run", "run the study's points that are not done (resumable)");
   common(run);
