@@ -38,6 +38,8 @@ void Integrator::applyBoundaries(Particles& P, const SolverConfig& cfg) {
       double& q = P.x[i][a];
       if (g.kind == GhostRule::Mirror) {
         if (q < g.lo) { q = 2.0 * g.lo - q; P.v[i][a] = -P.v[i][a]; }
+      } else if (g.kind == GhostRule::MirrorUpper) {
+        if (q > g.hi) { q = 2.0 * g.hi - q; P.v[i][a] = -P.v[i][a]; }
       } else {
         const double L = g.hi - g.lo;
         if (q < g.lo) q += L;

@@ -75,13 +75,15 @@ void RateEvaluator::rebuild(const Particles& P) {
     for (size_t k = 0; k < n_now; ++k) {
       const double q = pos[k][g.axis];
       Ghost base = k < n ? Ghost{uint32_t(k), false, false, 0.0, 0.0} : ghosts_[k - n];
-      if (g.kind == GhostRule::Mirror) {
-        if (q - g.lo >= reach) continue;
+      if (g.kind == GhostRule::Mirror || g.kind == GhostRule::MirrorUpper) {
+        const double plane = g.kind == GhostRule::Mirror ? g.lo : g.hi;
+        if (std::abs(q - plane) >= reach) continue;
+        // Image 2 plane - x: the flip is applied before the shift (ghostData).
         Ghost m = base;
-        if (g.axis == 0) { m.flip_x = !m.flip_x; m.shift_x = -m.shift_x; }
-        else { m.flip_y = !m.flip_y; m.shift_y = -m.shift_y; }
+        if (g.axis == 0) { m.flip_x = !m.flip_x; m.shift_x = 2.0 * plane - m.shift_x; }
+        else { m.flip_y = !m.flip_y; m.shift_y = 2.0 * plane - m.shift_y; }
         Vec3 p = pos[k];
-        p[g.axis] = 2.0 * g.lo - p[g.axis];
+        p[g.axis] = 2.0 * plane - p[g.axis];
         ghosts_.push_back(m);
         pos.push_back(p);
       } else {
@@ -146,6 +148,7 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
 
   // ---- neighbour data of the real particles (original order) ----
   data_.resize(n);
+  const bool rz_data = cfg_.geometry == Geometry::RZ;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) {
     NeighbourData& d = data_[i];
@@ -164,6 +167,11 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
     d.T[3] = S(0, 1) * ir2;
     d.T[4] = S(0, 2) * ir2;
     d.T[5] = S(1, 2) * ir2;
+    if (rz_data) {
+      // r-z: the pair sums carry r sigma / eta^2 with eta = rho r (see the momentum sum below).
+      const double ir = 1.0 / std::max(d.x, cfg_.axisRadius());
+      for (double& t : d.T) t *= ir;
+    }
   }
   if (needsRebuild(P)) rebuild(P);
   // ---- packed copy in the list's sorted order, ghosts refreshed from their sources ----
@@ -178,6 +186,7 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
   const double norm = kernel_.norm(), inv_h2 = kernel_.invH2();
   const double alpha = cfg_.alpha, beta = cfg_.beta;
   const bool rz = cfg_.geometry == Geometry::RZ;
+  const double axis_r = cfg_.axisRadius();
   double dt_min = std::numeric_limits<double>::infinity();
 
 #pragma omp parallel for schedule(dynamic, 256) reduction(min : dt_min)
@@ -189,7 +198,7 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
       double A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // sum V_j (v_j - v_i) (x) gradW
       double B[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // sum m_j (v_j - v_i) (x) gradW
       double M[6] = {0, 0, 0, 0, 0, 0};                   // sum V_j gradW (x) (x_j - x_i): xx yy zz xy xz yz
-      double ax = 0, ay = 0, az = 0, du = 0, mu_max = 0;
+      double ax = 0, ay = 0, az = 0, du = 0, mu_max = 0, gr = 0;
       int count = 0;
       {
         for (uint32_t q = list_start_[r]; q < list_start_[r + 1]; ++q) {
@@ -226,9 +235,23 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
           const double t0 = a.T[0] + b.T[0], t1 = a.T[1] + b.T[1], t2 = a.T[2] + b.T[2];
           const double t3 = a.T[3] + b.T[3], t4 = a.T[4] + b.T[4], t5 = a.T[5] + b.T[5];
           const double mj = b.m;
-          ax += mj * ((t0 - Pi) * gx + t3 * gy + t4 * gz);
-          ay += mj * (t3 * gx + (t1 - Pi) * gy + t5 * gz);
-          az += mj * (t4 * gx + t5 * gy + (t2 - Pi) * gz);
+          if (!rz) {
+            ax += mj * ((t0 - Pi) * gx + t3 * gy + t4 * gz);
+            ay += mj * (t3 * gx + (t1 - Pi) * gy + t5 * gz);
+            az += mj * (t4 * gx + t5 * gy + (t2 - Pi) * gz);
+          } else {
+            // r-z (Brookshaw; Garcia-Senz et al. 2009): with the mass per radian m_j r_j and the
+            // planar density eta = rho r, (1/eta) div(r sigma) = sum_j m_j r_j (T_i + T_j) . grad W,
+            // T = sigma / (rho^2 r). The (sigma_rr) / r and sigma_rz / r hoop terms are inside this
+            // sum; only -sigma_tt / (rho r) is left for the particle (below). The viscosity keeps
+            // its planar form.
+            const double wr = std::max(std::abs(b.x), axis_r);
+            const double mr = mj * wr, Pw = Pi / wr;
+            gr += mr * gx;  // sum_j m_j r_j d_r W: the discrete grad(eta) of the hoop balance
+            ax += mr * ((t0 - Pw) * gx + t3 * gy + t4 * gz);
+            ay += mr * (t3 * gx + (t1 - Pw) * gy + t5 * gz);
+            az += mr * (t4 * gx + t5 * gy + (t2 - Pw) * gz);
+          }
           // Energy, pressure and viscosity part.
           du -= 0.5 * mj * (a.pr + b.pr + Pi) * vg;
         }
@@ -276,11 +299,12 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
                   (rz ? (S(1, 1) / rho * hoop - eos_.p[i] / rho * hoop) : 0.0);
 
       Vec3 acc(ax, ay, az);
-      if (rz) {
-        const double ir = 1.0 / std::max(a.x, cfg_.axisRadius());
-        acc.x() += (S(0, 0) - S(1, 1)) / rho * ir;  // (sigma_rr - sigma_tt) / (rho r)
-        acc.z() += S(0, 2) / rho * ir;              // sigma_rz / (rho r)
-      }
+      // r-z hoop term -sigma_tt / (rho r), scaled by the same discrete grad(eta) / rho that the
+      // T_i part of the sum above produces (exactly e_r only for an untruncated kernel away from
+      // the axis), so that a uniform isotropic stress is in equilibrium to round-off: with the
+      // analytic term the truncated 2h kernel left (1 - kappa) p / (rho r) and the axis ring 8e4
+      // m/s^2 at 1e5 Pa (measured).
+      if (rz) acc.x() += (eos_.p[i] - S(1, 1)) / (rho * rho * std::max(a.x, axis_r)) * gr;
       acc.z() -= cfg_.gravity;
       if (cfg_.damping_rate > 0.0) acc -= cfg_.damping_rate * P.v[i];
       if (P.fixed[i]) acc.setZero();
@@ -293,6 +317,13 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
       // that at rest the Courant step of MODEL.md governs.
       const double visc = 0.6 * (alpha * cs + beta * mu_max);
       if (visc > 0.0) dt_i = std::min(dt_i, cfg_.cfl * h / visc);
+      // r-z: a ring near the axis has a hoop (breathing) mode of frequency ~ c / r, above the
+      // lattice's c / h when r < h. The midpoint predictor-corrector amplifies an undamped
+      // oscillation by 1 + (omega dt)^4 / 8 per step, so with MODEL.md's step the first ring
+      // (r = h/2, omega dt = 1) blows up (measured: energy error 1e5% at cfl 0.5; 9% and
+      // dt-converged from cfl 0.2 down). The hoop length 0.8 r in the Courant condition keeps
+      // omega dt <= 0.4 at the first ring and changes nothing beyond r = 1.25 h.
+      if (rz && !P.fixed[i]) dt_i = std::min(dt_i, cfg_.cfl * 0.8 * std::max(a.x, axis_r) / (cs + h * std::abs(div)));
       const double an = acc.norm();
       if (!P.fixed[i] && an > 0.0) dt_i = std::min(dt_i, 0.25 * std::sqrt(h / an));
       dt_min = std::min(dt_min, dt_i);

@@ -28,9 +28,10 @@ Scene parseScene(const nlohmann::json& j) {
   s.source = j;
   ObjectReader root(j, "");
   s.geometry = root.choice("geometry", "3d", {"3d", "rz"}) == "rz" ? Geometry::RZ : Geometry::ThreeD;
-  // The r-z solver path exists (hoop terms, axis ghosts) but is not validated: an impact run
-  // loses isolated projectile rings to the sigma_rz / r hoop term (issue 3). Refuse it rather
-  // than hand out numbers nobody should trust.
+  // The r-z solver path exists (r-weighted momentum, consistent hoop term, axis ghosts, hoop
+  // time-step limit) but is not validated: near the axis the midpoint predictor-corrector still
+  // amplifies the rings' hoop oscillations (issue 3; docs/validation.md). Refuse it rather than
+  // hand out numbers nobody should trust.
   if (s.geometry == Geometry::RZ)
     throw SceneError("geometry = \"rz\" is not available yet (the axisymmetric solver is unvalidated, issue 3); use \"3d\"");
   if (root.has("materials")) s.library.merge(root.raw("materials"));

@@ -9,9 +9,11 @@ namespace crater {
 
 /// A boundary handled by ghost copies of the particles near it.
 struct GhostRule {
-  enum Kind { Mirror, Periodic } kind = Mirror;
+  /// Mirror: a plane at lo bounding the domain from below (x >= lo); MirrorUpper: a plane at hi
+  /// bounding it from above (x <= hi), e.g. a slip wall; Periodic: the interval [lo, hi).
+  enum Kind { Mirror, Periodic, MirrorUpper } kind = Mirror;
   int axis = 0;            ///< 0: x, 1: y
-  double lo = 0.0, hi = 0.0;  ///< periodic interval [lo, hi); a mirror plane sits at lo
+  double lo = 0.0, hi = 0.0;
 };
 
 struct SolverConfig {

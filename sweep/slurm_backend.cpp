@@ -114,7 +114,7 @@ int runSlurm(const DriverContext& c, SlurmStats& stats) {
   };
   // Finalize open attempts whose task has left the queue: ingest, fail, or (never submitted)
   // put back to pending. Returns how many are still alive.
-  auto settle = [&] {
+  auto finalizeEnded = [&] {
     int live = 0;
     for (const auto& a : c.store.openAttempts(c.study)) {
       if (a.backend != "slurm") continue;
@@ -145,12 +145,12 @@ int runSlurm(const DriverContext& c, SlurmStats& stats) {
     return live;
   };
   refresh();
-  settle();
+  finalizeEnded();
 
   // ---- submit what has no live task, in arrays of at most MaxArraySize ----
   std::vector<std::string> ids;
   {
-    // Points that became pending in settle() are submitted as well.
+    // Points that became pending in finalizeEnded() are submitted as well.
     const auto open = c.store.openAttempts(c.study);
     std::set<std::string> busy;
     for (const auto& a : open) busy.insert(a.point_id);
@@ -199,7 +199,7 @@ int runSlurm(const DriverContext& c, SlurmStats& stats) {
   int live = 0;
   for (;;) {
     refresh();
-    live = settle();
+    live = finalizeEnded();
     if (show) {
       int pd = 0, r = 0;
       for (auto& [k, st] : alive) (st == "PD" ? pd : r)++;

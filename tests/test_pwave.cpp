@@ -16,6 +16,8 @@
 using namespace crater;
 
 namespace {
+constexpr int kRings = 40;
+
 double measureSpeed(double support, Geometry geom, double* vp_out) {
   const double h = 0.001, P0 = 1e5;
   const int nxy = 6, nz = 400;
@@ -26,11 +28,11 @@ double measureSpeed(double support, Geometry geom, double* vp_out) {
   Particles P;
   const double L = nxy * h;
   if (geom == Geometry::RZ) {
-    // A thin tube at large radius: the hoop terms are small and the wave is planar.
-    const double r0 = 1.0;
+    // A solid column of rings from the axis out to kRings h; the wave is measured within 4 h
+    // of the axis.
     for (int k = 0; k < nz; ++k)
-      for (int i = 0; i < nxy; ++i) {
-        const double r = r0 + (i + 0.5) * h;
+      for (int i = 0; i < kRings; ++i) {
+        const double r = (i + 0.5) * h;
         P.add(Vec3(r, 0, (k + 0.5) * h), Vec3::Zero(), rho, 2 * M_PI * r * rho * h * h, 0, false, kTarget);
       }
   } else {
@@ -46,10 +48,10 @@ double measureSpeed(double support, Geometry geom, double* vp_out) {
   cfg.support = support;
   cfg.geometry = geom;
   if (geom == Geometry::RZ) {
-    // Radial confinement: the tube's side rows are held (uniaxial strain), as the lateral
-    // periodicity does in 3d.
-    for (size_t i = 0; i < P.size(); ++i)
-      if (P.x[i].x() < 1.0 + 2 * h || P.x[i].x() > 1.0 + (nxy - 2) * h) { P.fixed[i] = 1; P.v[i].setZero(); }
+    // The axis mirror, and a slip wall (mirror) at the outer radius: the column is confined
+    // laterally without friction, as the lateral periodicity does in 3d. (A held, no-slip outer
+    // row sends a shear front inward at V_s that reaches the axis before the wave is measured.)
+    cfg.ghosts = {{GhostRule::Mirror, 0, 0.0, 0.0}, {GhostRule::MirrorUpper, 0, 0.0, kRings * h}};
   } else {
     cfg.ghosts = {{GhostRule::Periodic, 0, -0.5 * L, 0.5 * L}, {GhostRule::Periodic, 1, -0.5 * L, 0.5 * L}};
   }
@@ -58,7 +60,10 @@ double measureSpeed(double support, Geometry geom, double* vp_out) {
   auto peak = [&]() {  // the peak of the upward-moving half of the pulse
     double best = -1, zb = 0;
     for (size_t i = 0; i < P.size(); ++i)
-      if (!P.fixed[i] && P.x[i].z() > z0 + 0.5 * w && P.v[i].z() > best) { best = P.v[i].z(); zb = P.x[i].z(); }
+      if (!P.fixed[i] && P.x[i].x() < 4 * h && P.x[i].z() > z0 + 0.5 * w && P.v[i].z() > best) {
+        best = P.v[i].z();
+        zb = P.x[i].z();
+      }
     return zb;
   };
   double t = 0.0;
@@ -87,3 +92,15 @@ TEST(PWave, DefaultCutoffSlowsTheWaveAsItsGradientMomentPredicts) {
   EXPECT_NEAR(c / vp, predicted, 0.03);
 }
 
+
+// Disabled until the r-z geometry is validated (issue 3). Measured: the upward half of the pulse
+// travels at 0.975 V_p, planar across all 40 rings, at t = 0.1 m / V_p; by 0.2 m / V_p the axis
+// ring near the held end caps has grown spurious velocities 40 times the pulse amplitude (the
+// midpoint step amplifying the hoop mode), and the peak search finds those instead.
+TEST(PWave, DISABLED_PlaneWaveTravelsAtVpRZ) {
+  // A solid column of rings, axis mirror and outer slip wall (uniaxial strain).
+  double vp;
+  const double c = measureSpeed(3.0, Geometry::RZ, &vp);
+  std::printf("rz, support 3h: measured %.4g m/s, V_p = %.4g m/s, ratio %.4f\n", c, vp, c / vp);
+  EXPECT_NEAR(c / vp, 1.0, 0.05);
+}

@@ -27,3 +27,11 @@ void expectQuiet(nlohmann::json j, const char* label) {
 }  // namespace
 
 TEST(QuietTarget, ThreeDLithostaticTargetStaysQuiet) { expectQuiet(testutil::smallImpactScene(), "3d"); }
+
+// Disabled until the r-z geometry is validated (issue 3). Measured: max speed 2.6e-3 m/s but max
+// acceleration 76 m/s^2 (7.8 g) over 50 ms, against 0.074 g in 3d.
+TEST(QuietTarget, DISABLED_RZLithostaticTargetStaysQuiet) {
+  auto j = testutil::smallImpactScene();
+  j["geometry"] = "rz";
+  expectQuiet(j, "rz");
+}
