@@ -70,6 +70,7 @@ void ImpactDiagnostics::start(const Particles& P, const RateEvaluator& ev) {
   peak_az_.assign(P.size(), 0.0);
   core_peak_ = 0.0;
   core_peak_t_ = 0.0;
+  core_seen_ = 0;
   arrived_ = false;
   t_arrival_ = 0.0;
   att_l_.clear();
@@ -115,7 +116,9 @@ void ImpactDiagnostics::afterStep(double t, const Particles& P, const Rates& r, 
   // Isobaric core: the peak pressure within l <= r_p of the impact point (MODEL.md 6).
   for (size_t i = 0; i < n; ++i) {
     if (P.body[i] != kTarget || P.fixed[i]) continue;
-    if (P.x[i].squaredNorm() <= r_p_ * r_p_ && eos_.p[i] > core_peak_) {
+    if (P.x[i].squaredNorm() > r_p_ * r_p_) continue;
+    core_seen_ = 1;
+    if (eos_.p[i] > core_peak_) {
       core_peak_ = eos_.p[i];
       core_peak_t_ = t;
     }
@@ -215,8 +218,14 @@ nlohmann::json ImpactDiagnostics::finish(const CraterMetrics& crater, const std:
     }
   }
   out["attenuation"] = att;
-  out["core_pressure"] = {{"peak_pa", core_peak_}, {"peak_over_P0", core_peak_ / P0_}, {"t_peak_s", core_peak_t_},
-                          {"P0_pa", P0_}, {"c_s0_m_s", cs0_}};
+  // At h > r_p / 0.8 or so no particle comes within r_p of the impact point: the core is not
+  // resolved, and no number is better than a zero.
+  out["core_pressure"] = {{"resolved", core_seen_ != 0}, {"P0_pa", P0_}, {"c_s0_m_s", cs0_}};
+  if (core_seen_) {
+    out["core_pressure"]["peak_pa"] = core_peak_;
+    out["core_pressure"]["peak_over_P0"] = core_peak_ / P0_;
+    out["core_pressure"]["t_peak_s"] = core_peak_t_;
+  }
   if (!dir.empty()) {
     std::ostringstream pc;
     pc.precision(9);
@@ -258,7 +267,7 @@ void ImpactDiagnostics::save(BinaryWriter& w) const {
     w.put(p.inside);
   }
   w.put(t_samples_); w.put(next_sample_); w.put(x0_); w.put(p0_); w.put(peak_az_);
-  w.put(core_peak_); w.put(core_peak_t_); w.put(arrived_); w.put(t_arrival_); w.put(att_l_); w.put(att_p_);
+  w.put(core_peak_); w.put(core_peak_t_); w.put(core_seen_); w.put(arrived_); w.put(t_arrival_); w.put(att_l_); w.put(att_p_);
 }
 
 void ImpactDiagnostics::load(BinaryReader& r) {
@@ -274,7 +283,7 @@ void ImpactDiagnostics::load(BinaryReader& r) {
     r.get(p.inside);
   }
   r.get(t_samples_); r.get(next_sample_); r.get(x0_); r.get(p0_); r.get(peak_az_);
-  r.get(core_peak_); r.get(core_peak_t_); r.get(arrived_); r.get(t_arrival_); r.get(att_l_); r.get(att_p_);
+  r.get(core_peak_); r.get(core_peak_t_); r.get(core_seen_); r.get(arrived_); r.get(t_arrival_); r.get(att_l_); r.get(att_p_);
 }
 
 }  // namespace crater

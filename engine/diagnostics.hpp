@@ -54,6 +54,7 @@ class ImpactDiagnostics {
   std::vector<double> p0_;        ///< initial pressures
   std::vector<double> peak_az_;   ///< signed vertical acceleration of largest magnitude
   double core_peak_ = 0.0, core_peak_t_ = 0.0;
+  uint8_t core_seen_ = 0;         ///< a target particle came within r_p of the impact point
   bool arrived_ = false;
   double t_arrival_ = 0.0;
   std::vector<double> att_l_, att_p_;  ///< snapshot at arrival: l / r_p, P / P_0
