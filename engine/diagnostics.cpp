@@ -112,14 +112,18 @@ void ImpactDiagnostics::afterStep(double t, const Particles& P, const Rates& r, 
     sampleProbes(t, P, r);
     next_sample_ += interval_;
   }
-  ev.computeEos(P, eos_);
+  // Pressures only where they are needed (the core, and the particles next to the wall until
+  // the shock arrives), not a full equation-of-state pass every step.
+  const auto& mats = ev.materials();
+  auto pressure = [&](size_t i) { return mats[P.material[i]].pressure(P.rho[i]); };
   // Isobaric core: the peak pressure within l <= r_p of the impact point (MODEL.md 6).
   for (size_t i = 0; i < n; ++i) {
     if (P.body[i] != kTarget || P.fixed[i]) continue;
     if (P.x[i].squaredNorm() > r_p_ * r_p_) continue;
     core_seen_ = 1;
-    if (eos_.p[i] > core_peak_) {
-      core_peak_ = eos_.p[i];
+    const double p = pressure(i);
+    if (p > core_peak_) {
+      core_peak_ = p;
       core_peak_t_ = t;
     }
   }
@@ -128,14 +132,14 @@ void ImpactDiagnostics::afterStep(double t, const Particles& P, const Rates& r, 
   if (!arrived_) {
     for (size_t i = 0; i < n && !arrived_; ++i) {
       if (P.body[i] != kTarget || P.fixed[i] || x0_[i].z() >= 0.0) continue;
-      if (distanceToWall(target_, wall_reach_, x0_[i]) < 2.0 * h_ && std::abs(eos_.p[i] - p0_[i]) > P0_) arrived_ = true;
+      if (distanceToWall(target_, wall_reach_, x0_[i]) < 2.0 * h_ && std::abs(pressure(i) - p0_[i]) > P0_) arrived_ = true;
     }
     if (arrived_) {
       t_arrival_ = t;
       for (size_t i = 0; i < n; ++i) {
         if (P.body[i] != kTarget || P.fixed[i]) continue;
         att_l_.push_back(P.x[i].norm() / r_p_);
-        att_p_.push_back(eos_.p[i] / P0_);
+        att_p_.push_back(pressure(i) / P0_);
       }
     }
   }
