@@ -71,8 +71,33 @@ TEST(SweepResume, KilledDriverAndEngineLoseAndDuplicateNothing) {
   EXPECT_EQ(count(ref_db, "SELECT COUNT(*) FROM points WHERE status = 'done'"), 4);
   EXPECT_EQ(integrity(ref_db), "ok");
 
-  // ---- the same study, its driver killed with SIGKILL at several moments ----
+  // ---- the same study: first an engine killed mid-run while its driver lives on ----
   const fs::path work = d / "killed";
+  {
+    const pid_t p = spawn(sweepRun(d / "small.json", work), d / "killed.log");
+    pid_t engine = -1;
+    fs::path engine_dir;
+    for (int k = 0; k < 400 && engine < 0; ++k) {
+      sleepSeconds(0.02);
+      const auto ch = childrenOf(p);
+      if (ch.empty()) continue;
+      // The engine's output folder, from its command line (... --out DIR ...).
+      std::ifstream cl("/proc/" + std::to_string(ch.front()) + "/cmdline", std::ios::binary);
+      std::vector<std::string> args;
+      for (std::string a; std::getline(cl, a, '\0');) args.push_back(a);
+      for (size_t i = 0; i + 1 < args.size(); ++i)
+        if (args[i] == "--out") engine_dir = args[i + 1];
+      if (!engine_dir.empty()) engine = ch.front();
+    }
+    ASSERT_GT(engine, 0) << "no engine started";
+    // Past its first checkpoint (written right after the settling), well before its end.
+    for (int k = 0; k < 1000 && !fs::exists(engine_dir / "checkpoint.bin"); ++k) sleepSeconds(0.01);
+    ASSERT_TRUE(fs::exists(engine_dir / "checkpoint.bin"));
+    ASSERT_FALSE(fs::exists(engine_dir / "result.json"));
+    kill(engine, SIGKILL);
+    EXPECT_EQ(waitFor(p), 1) << "a killed engine is a failed point for this run";
+  }
+  // ---- then the driver killed with SIGKILL at several moments ----
   int kills = 0;
   for (double at : {0.05, 0.4, 1.3, 2.2}) {
     const pid_t p = spawn(sweepRun(d / "small.json", work), d / "killed.log");
@@ -80,21 +105,9 @@ TEST(SweepResume, KilledDriverAndEngineLoseAndDuplicateNothing) {
     kill(p, SIGKILL);
     waitFor(p);
     ++kills;
-    if (fs::exists(work / "results.sqlite")) EXPECT_EQ(integrity(work / "results.sqlite"), "ok") << "after kill " << kills;
-  }
-  // ---- and an engine killed mid-run while its driver lives on ----
-  {
-    const pid_t p = spawn(sweepRun(d / "small.json", work), d / "killed.log");
-    pid_t engine = -1;
-    for (int k = 0; k < 200 && engine < 0; ++k) {
-      sleepSeconds(0.05);
-      const auto ch = childrenOf(p);
-      if (!ch.empty()) engine = ch.front();
+    if (fs::exists(work / "results.sqlite")) {
+      EXPECT_EQ(integrity(work / "results.sqlite"), "ok") << "after kill " << kills;
     }
-    ASSERT_GT(engine, 0) << "no engine started";
-    sleepSeconds(0.8);  // past its first checkpoint
-    kill(engine, SIGKILL);
-    EXPECT_EQ(waitFor(p), 1) << "a killed engine is a failed point for this run";
   }
   const fs::path db_file = work / "results.sqlite";
   EXPECT_GE(count(db_file, "SELECT COUNT(*) FROM attempts WHERE state = 'failed'"), 1);
