@@ -55,7 +55,7 @@ def attenuation(d, ax):
     for r in d["runs"]:
         c = read_csv(r["csv"])
         ax.loglog(c["l_over_rp"], c["P_over_P0"], ".", ms=2, alpha=0.4, label=r["label"])
-        if r.get("alpha") is not None and not math.isnan(r["alpha"] or float("nan")):
+        if r.get("alpha") is not None:  # null when the shock never reached the container
             xs = [1, max(c["l_over_rp"])]
             ax.loglog(xs, [10 ** r["B"] * x ** (-r["alpha"]) for x in xs], "-",
                       label=f"fit alpha = {r['alpha']:.2f}, B = {r['B']:.2f}")

@@ -65,8 +65,9 @@ void ImpactDiagnostics::start(const Particles& P, const RateEvaluator& ev) {
   t_samples_.clear();
   next_sample_ = 0.0;
   x0_ = P.x;
-  ev.computeEos(P, eos_);
-  p0_ = eos_.p;
+  EosState eos;
+  ev.computeEos(P, eos);
+  p0_ = eos.p;
   peak_az_.assign(P.size(), 0.0);
   core_peak_ = 0.0;
   core_peak_t_ = 0.0;

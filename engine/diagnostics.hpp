@@ -58,7 +58,6 @@ class ImpactDiagnostics {
   bool arrived_ = false;
   double t_arrival_ = 0.0;
   std::vector<double> att_l_, att_p_;  ///< snapshot at arrival: l / r_p, P / P_0
-  EosState eos_;
   void sampleProbes(double t, const Particles& P, const Rates& r);
 };
 

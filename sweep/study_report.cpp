@@ -239,7 +239,6 @@ json figureData(const std::string& figure, const std::vector<PointData>& pts, co
   } else if (figure == "sound-speed") {
     const MaterialLibrary lib = MaterialLibrary::builtin();
     json mats = json::array();
-    std::set<std::string> seen;
     for (const std::string name : {"glass", "quartz"}) {
       const Material m = lib.resolve(name, 0.4, 0.25, "material");
       json P = json::array(), vp = json::array(), vs = json::array();
