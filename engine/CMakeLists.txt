@@ -14,6 +14,7 @@ add_library(craterlab_engine STATIC
   setup.cpp
   crater_profile.cpp
   diagnostics.cpp
+  crater_plan.cpp
   vtk_writer.cpp
   simulation.cpp)
 target_include_directories(craterlab_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})

@@ -95,12 +95,38 @@ CraterMetrics measureCrater(const SurfaceProfile& initial, const SurfaceProfile&
     if (std::isfinite(initial.z[b])) { level += initial.z[b]; ++cnt; }
   if (cnt == 0) return m;
   level /= cnt;
-  // Highest point of the rim: the maximum of the final profile outside the centre bin, within
-  // the inner 90% of the profile (away from the container wall).
+  // Highest point of the rim (MODEL.md 6): going outward from the crater's interior (below the
+  // pre-impact level), the first maximum above the level whose outer flank then falls by at
+  // least half its height above the level. A higher bump further out is landed ejecta, not the
+  // rim (the reference rz run has a 5.0 mm ejecta ring at 7.1 cm beyond a 3.6 mm rim at 4.5 cm,
+  // with the surface between falling to 0.5 mm). Without such a maximum (no crater yet, or a
+  // crater that fills the target) the highest point anywhere is taken, within the inner 90% of
+  // the profile (away from the container wall). "Interior" means below the level by more than
+  // a quarter bin (one bin = h): the undisturbed surface sits within ~0.15 h of it.
+  const size_t end = size_t(0.9 * double(n));
   size_t best = n;
   double top = -std::numeric_limits<double>::infinity();
-  for (size_t b = 1; b < size_t(0.9 * double(n)); ++b)
-    if (std::isfinite(fin.z[b]) && fin.z[b] > top) { top = fin.z[b]; best = b; }
+  bool inside = false, accepted = false;
+  for (size_t b = 1; b < end && !accepted; ++b) {
+    if (!std::isfinite(fin.z[b])) continue;
+    if (!inside) {
+      inside = fin.z[b] < level - 0.25 * fin.bin;
+      continue;
+    }
+    if (fin.z[b] > top) {
+      top = fin.z[b];
+      best = b;
+    } else if (top > level && fin.z[b] < top - 0.5 * (top - level)) {
+      accepted = true;
+    }
+  }
+  if (!accepted) {
+    best = n;
+    top = -std::numeric_limits<double>::infinity();
+  }
+  if (best == n)
+    for (size_t b = 1; b < end; ++b)
+      if (std::isfinite(fin.z[b]) && fin.z[b] > top) { top = fin.z[b]; best = b; }
   if (best == n) return m;
   double rr = fin.r[best];
   // Sub-bin position of the maximum from a parabola through the neighbouring bins.

@@ -50,7 +50,15 @@ void ImpactDiagnostics::configure(const Scene& s, const Material& target, const 
   // P_0 = rho_0 g r_p (MODEL.md 6); c_s0 is taken as V_p at P_0.
   P0_ = std::max(g.rho0() * s.gravity * r_p_, 1e-12);
   cs0_ = g.vp(P0_);
-  interval_ = s.diagnostics.probe_interval > 0 ? s.diagnostics.probe_interval : s.run.end_time / 2000.0;
+  // Probe cadence: by default fine enough to see the slowest wave (V_p at P_0) cross a lattice
+  // spacing twice, so that the first motion and the peaks are resolved in a long run too (at
+  // end_time / 2000 a 0.3 s run sampled every 150 us, longer than the first pulse at 5 cm; the
+  // reference rz run reported first motions of either sign). probes.csv keeps the coarser
+  // end_time / 2000 cadence. A given probe_interval is used for both.
+  const double out_interval = s.run.end_time / 2000.0;
+  interval_ = s.diagnostics.probe_interval > 0 ? s.diagnostics.probe_interval
+                                               : std::min(out_interval, 0.5 * s.h / cs0_);
+  output_every_ = s.diagnostics.probe_interval > 0 ? 1 : std::max<long>(1, std::lround(out_interval / interval_));
   probes_.clear();
   for (double d : s.diagnostics.probe_depths)
     for (double r : s.diagnostics.probe_distances) probes_.push_back(Probe{d, r, {}, {}, 0});
@@ -241,7 +249,7 @@ nlohmann::json ImpactDiagnostics::finish(const CraterMetrics& crater, const std:
       pc << name;
     }
     pc << '\n';
-    for (size_t s = 0; s < t_samples_.size(); ++s) {
+    for (size_t s = 0; s < t_samples_.size(); s += size_t(output_every_)) {
       pc << t_samples_[s];
       for (const auto& pr : probes_) pc << ',' << pr.az[s] << ',' << pr.ar[s];
       pc << '\n';

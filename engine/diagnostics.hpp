@@ -43,6 +43,7 @@ class ImpactDiagnostics {
  private:
   // settings
   double h_ = 0.0, rc_ = 0.0, r_p_ = 0.005, P0_ = 1.0, cs0_ = 1.0, interval_ = 1e-5, wall_reach_ = 0.0;
+  long output_every_ = 1;  ///< probes.csv keeps every this many samples
   TargetSpec target_;
   GaussianKernel kernel_{1.0, 2.0, 3};
   bool enabled_ = false;

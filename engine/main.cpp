@@ -1,5 +1,5 @@
 /// @file main.cpp
-/// @brief The `crater` command: run one scene, or print granular sound speeds.
+/// @brief The `crater` command: run one scene, plan one, or print granular sound speeds.
 #include <CLI/CLI.hpp>
 #include <fcntl.h>
 #include <sys/file.h>
@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "config_reader.hpp"
+#include "crater_plan.hpp"
 #include "simulation.hpp"
 
 using namespace crater;
@@ -22,6 +23,8 @@ struct RunArgs {
   std::vector<std::string> set;
   bool quiet = false;
   bool resume = false;
+  bool allow_small_target = false;
+  bool json = false;  // plan only
 };
 
 struct SoundArgs {
@@ -39,8 +42,36 @@ bool lockOutputFolder(const std::string& dir) {
   return fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0;  // fd stays open on purpose
 }
 
+std::vector<std::string> overrides(const RunArgs& a) {
+  std::vector<std::string> set = a.set;
+  if (a.allow_small_target) set.push_back("run.allow_small_target=true");
+  return set;
+}
+
+int planCommand(const RunArgs& a) {
+  // A target too small for the predicted crater is planned anyway (that is what the plan is
+  // for); the plan says that `crater run` would refuse it.
+  Scene s;
+  bool refused = false;
+  try {
+    s = loadScene(a.scene, overrides(a));
+  } catch (const SceneError&) {
+    auto set = overrides(a);
+    set.push_back("run.allow_small_target=true");
+    s = loadScene(a.scene, set);  // any other error propagates
+    refused = true;
+  }
+  nlohmann::json plan = planScene(s);
+  plan["checks"][0]["crater_run_refuses"] = refused;
+  if (a.json)
+    std::cout << plan.dump(2) << "\n";
+  else
+    std::cout << a.scene << ":\n" << describePlan(plan);
+  return 0;
+}
+
 int runScene(const RunArgs& a) {
-  Scene s = loadScene(a.scene, a.set);
+  Scene s = loadScene(a.scene, overrides(a));
   if (!lockOutputFolder(a.out)) {
     std::fprintf(stderr, "crater: error: --out %s: another crater run is using this folder\n", a.out.c_str());
     return 3;
@@ -114,8 +145,16 @@ int main(int argc, char** argv) {
   run->add_option("--threads", ra.threads, "OpenMP threads (0: default)")->check(CLI::Range(0, 1024));
   run->add_option("--set", ra.set, "override a scene field: FIELD.PATH=VALUE (repeatable)")->allow_extra_args(false);
   run->add_flag("--quiet", ra.quiet, "no progress line or summary");
+  run->add_flag("--allow-small-target", ra.allow_small_target,
+                "run a target below 1.5 x the predicted crater radius (same as --set run.allow_small_target=true)");
   run->add_flag("--resume", ra.resume,
                 "continue from OUT/checkpoint.bin if it belongs to this scene (bit-identical to an uninterrupted run)");
+  RunArgs pa;
+  auto* plan = app.add_subcommand("plan", "predicted crater, target-size and resolution checks, particles and cost");
+  plan->add_option("scene", pa.scene, "scene file (JSON)")->required()->check(CLI::ExistingFile);
+  plan->add_option("--set", pa.set, "override a scene field: FIELD.PATH=VALUE (repeatable)")->allow_extra_args(false);
+  plan->add_flag("--allow-small-target", pa.allow_small_target, "plan a target below 1.5 x the predicted crater");
+  plan->add_flag("--json", pa.json, "print JSON");
   SoundArgs sa;
   auto* snd = app.add_subcommand("sound-speed", "V_p and V_s of the granular law at a pressure");
   snd->add_option("--material", sa.material, "material name")->required();
@@ -130,6 +169,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return runScene(ra);
+    if (*plan) return planCommand(pa);
     if (*snd) return soundSpeed(sa);
   } catch (const SceneError& e) {
     std::fprintf(stderr, "crater: error: %s\n", e.what());

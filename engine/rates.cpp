@@ -199,6 +199,7 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
       double B[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // sum m_j (v_j - v_i) (x) gradW
       double M[6] = {0, 0, 0, 0, 0, 0};                   // sum V_j gradW (x) (x_j - x_i): xx yy zz xy xz yz
       double ax = 0, ay = 0, az = 0, du = 0, mu_max = 0, gr = 0;
+      const double inv_ri = rz ? 1.0 / std::max(a.x, axis_r) : 1.0;
       int count = 0;
       {
         for (uint32_t q = list_start_[r]; q < list_start_[r + 1]; ++q) {
@@ -212,11 +213,18 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
           const double gx = F * dx, gy = F * dy, gz = F * dz;
           const double dvx = b.vx - a.vx, dvy = b.vy - a.vy, dvz = b.vz - a.vz;
           const double vg = dvx * gx + dvy * gy + dvz * gz;
-          const double Vj = b.V;
+          // r-z: the velocity gradient that is the exact counterpart of the r-weighted momentum
+          // sum below weights each neighbour by r_j / r_i, (1/eta_i) sum_j m_j r_j (...) with
+          // eta = rho r. With the plain planar weights the strain rate near the axis (r_j / r_i
+          // up to 3 between the first two rings) was not conjugate to the force, and a smooth
+          // shear mode of the axis rings grew by e every ~20 h / V_p whatever the time step
+          // (measured on the P-wave column).
+          const double wj = rz ? std::max(std::abs(b.x), axis_r) * inv_ri : 1.0;
+          const double Vj = b.V * wj;
           A[0][0] += Vj * dvx * gx; A[0][1] += Vj * dvx * gy; A[0][2] += Vj * dvx * gz;
           A[1][0] += Vj * dvy * gx; A[1][1] += Vj * dvy * gy; A[1][2] += Vj * dvy * gz;
           A[2][0] += Vj * dvz * gx; A[2][1] += Vj * dvz * gy; A[2][2] += Vj * dvz * gz;
-          const double mB = b.m;
+          const double mB = b.m * wj;
           B[0][0] += mB * dvx * gx; B[0][1] += mB * dvx * gy; B[0][2] += mB * dvx * gz;
           B[1][0] += mB * dvy * gx; B[1][1] += mB * dvy * gy; B[1][2] += mB * dvy * gz;
           B[2][0] += mB * dvz * gx; B[2][1] += mB * dvz * gy; B[2][2] += mB * dvz * gz;
@@ -243,17 +251,21 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
             // r-z (Brookshaw; Garcia-Senz et al. 2009): with the mass per radian m_j r_j and the
             // planar density eta = rho r, (1/eta) div(r sigma) = sum_j m_j r_j (T_i + T_j) . grad W,
             // T = sigma / (rho^2 r). The (sigma_rr) / r and sigma_rz / r hoop terms are inside this
-            // sum; only -sigma_tt / (rho r) is left for the particle (below). The viscosity keeps
-            // its planar form.
+            // sum; only -sigma_tt / (rho r) is left for the particle (below). The viscous term
+            // enters the same way, as Pi (1/r_i + 1/r_j) / 2, so that the pair forces between two
+            // rings are equal and opposite (a planar m_j Pi is not, for r_i != r_j).
             const double wr = std::max(std::abs(b.x), axis_r);
-            const double mr = mj * wr, Pw = Pi / wr;
+            const double mr = mj * wr, Pw = 0.5 * Pi * (inv_ri + 1.0 / wr);
             gr += mr * gx;  // sum_j m_j r_j d_r W: the discrete grad(eta) of the hoop balance
             ax += mr * ((t0 - Pw) * gx + t3 * gy + t4 * gz);
             ay += mr * (t3 * gx + (t1 - Pw) * gy + t5 * gz);
             az += mr * (t4 * gx + t5 * gy + (t2 - Pw) * gz);
           }
-          // Energy, pressure and viscosity part.
-          du -= 0.5 * mj * (a.pr + b.pr + Pi) * vg;
+          // Energy, pressure and viscosity part: the pairwise counterpart of the momentum sum
+          // (rz: m_j r_j (p_i / (rho_i^2 r_i) + p_j / (rho_j^2 r_j)) = m_j (w_j p_i / rho_i^2 +
+          // p_j / rho_j^2), and m_j r_j Pi (1/r_i + 1/r_j) / 2 = m_j Pi (1 + w_j) / 2).
+          const double Pe = rz ? 0.5 * (1.0 + wj) * Pi : Pi;
+          du -= 0.5 * mj * (wj * a.pr + b.pr + Pe) * vg;
         }
       }
       neighbours_[i] = count;
@@ -291,12 +303,16 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
       // Energy: the deviatoric work in the pair form that is the exact counterpart of the S_i
       // term of the momentum sum, (1/rho_i^2) sum_j m_j S_i : (v_j - v_i) (x) grad_i W, so that
       // the semi-discrete budget closes (a volume-weighted S : grad v / rho does not where
-      // neighbour densities differ); plus the hoop work in rz.
+      // neighbour densities differ); plus, in rz, the work of the hoop force below, whose
+      // counterpart is v_r / r times the same grad(eta) / rho factor (0.43 on the first ring,
+      // 0.91 far from the axis at 2h; with the plain v_r / r the budget of a quick rz impact was
+      // off by 56% after 1 ms, with the factor by 0.4%). The density and stress rates keep the
+      // exact hoop rate v_r / r.
       double sB = 0.0;
       for (int x = 0; x < 3; ++x)
         for (int y = 0; y < 3; ++y) sB += S(x, y) * B[x][y];
       out.du[i] = du + sB / (rho * rho) +
-                  (rz ? (S(1, 1) / rho * hoop - eos_.p[i] / rho * hoop) : 0.0);
+                  (rz ? (S(1, 1) - eos_.p[i]) / rho * hoop * (gr / rho) : 0.0);
 
       Vec3 acc(ax, ay, az);
       // r-z hoop term -sigma_tt / (rho r), scaled by the same discrete grad(eta) / rho that the
@@ -317,13 +333,6 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
       // that at rest the Courant step of MODEL.md governs.
       const double visc = 0.6 * (alpha * cs + beta * mu_max);
       if (visc > 0.0) dt_i = std::min(dt_i, cfg_.cfl * h / visc);
-      // r-z: a ring near the axis has a hoop (breathing) mode of frequency ~ c / r, above the
-      // lattice's c / h when r < h. The midpoint predictor-corrector amplifies an undamped
-      // oscillation by 1 + (omega dt)^4 / 8 per step, so with MODEL.md's step the first ring
-      // (r = h/2, omega dt = 1) blows up (measured: energy error 1e5% at cfl 0.5; 9% and
-      // dt-converged from cfl 0.2 down). The hoop length 0.8 r in the Courant condition keeps
-      // omega dt <= 0.4 at the first ring and changes nothing beyond r = 1.25 h.
-      if (rz && !P.fixed[i]) dt_i = std::min(dt_i, cfg_.cfl * 0.8 * std::max(a.x, axis_r) / (cs + h * std::abs(div)));
       const double an = acc.norm();
       if (!P.fixed[i] && an > 0.0) dt_i = std::min(dt_i, 0.25 * std::sqrt(h / an));
       dt_min = std::min(dt_min, dt_i);

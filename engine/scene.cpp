@@ -1,8 +1,10 @@
 #include "scene.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "config_reader.hpp"
+#include "crater_plan.hpp"
 
 namespace crater {
 
@@ -28,12 +30,6 @@ Scene parseScene(const nlohmann::json& j) {
   s.source = j;
   ObjectReader root(j, "");
   s.geometry = root.choice("geometry", "3d", {"3d", "rz"}) == "rz" ? Geometry::RZ : Geometry::ThreeD;
-  // The r-z solver path exists (r-weighted momentum, consistent hoop term, axis ghosts, hoop
-  // time-step limit) but is not validated: near the axis the midpoint predictor-corrector still
-  // amplifies the rings' hoop oscillations (issue 3; docs/validation.md). Refuse it rather than
-  // hand out numbers nobody should trust.
-  if (s.geometry == Geometry::RZ)
-    throw SceneError("geometry = \"rz\" is not available yet (the axisymmetric solver is unvalidated, issue 3); use \"3d\"");
   if (root.has("materials")) s.library.merge(root.raw("materials"));
 
   if (root.has("symmetry")) {
@@ -45,6 +41,7 @@ Scene parseScene(const nlohmann::json& j) {
       throw SceneError("symmetry: mirror planes apply to geometry \"3d\" only (rz is already axisymmetric)");
   }
 
+  bool depth_given = false;
   {  // target
     auto t = root.object("target");
     auto& T = s.target;
@@ -65,7 +62,10 @@ Scene parseScene(const nlohmann::json& j) {
       } else {
         T.radius = t.number("radius", 0.15, 0.0, 100.0, false, true);
       }
-      T.depth = T.shape == TargetShape::Cylinder ? t.number("depth", T.radius, 0.0, 100.0, false, true) : T.radius;
+      // A cylinder's depth defaults to its radius (set below for "radius": "auto").
+      T.depth = T.shape == TargetShape::Cylinder && t.has("depth") ? t.number("depth", 0.0, 100.0, false, true)
+                                                                   : T.radius;
+      depth_given = T.shape == TargetShape::Cylinder && t.has("depth");
     }
     T.shell = t.number("shell", 0.005, 0.0, 100.0);
     T.walls = t.choice("walls", "shell", {"shell", "floor"}) == "floor" ? WallKind::Floor : WallKind::Shell;
@@ -73,7 +73,8 @@ Scene parseScene(const nlohmann::json& j) {
     T.porosity = t.number("porosity", 0.4, 0.0, 1.0, true);
     T.poisson = t.number("poisson", 0.25, -1.0, 0.5, true, true);
     t.finish();
-    if (!T.radius_auto && T.shell >= T.radius) throw SceneError("target.shell: must be smaller than the target radius");
+    if (s.geometry == Geometry::RZ && T.shape == TargetShape::Box)
+      throw SceneError("target.shape: a box is not axisymmetric; geometry \"rz\" needs \"hemisphere\" or \"cylinder\"");
     if (T.periodic && (s.symmetry_x || s.symmetry_y))
       throw SceneError("target.periodic: cannot be combined with symmetry planes");
   }
@@ -88,6 +89,8 @@ Scene parseScene(const nlohmann::json& j) {
     P.speed = p.number("speed", 100.0, 0.0, 10000.0);
     P.angle_deg = p.number("angle_deg", 90.0, 0.0, 90.0, false, true);
     p.finish();
+    if (s.geometry == Geometry::RZ && P.angle_deg != 90.0)
+      throw SceneError("projectile.angle_deg: an oblique impact is not axisymmetric; geometry \"rz\" needs 90 (use \"3d\" with symmetry.x for a half domain)");
   } else {
     root.has("projectile");
     s.projectile.present = false;  // "projectile": null or absent: an unstruck target
@@ -127,6 +130,7 @@ Scene parseScene(const nlohmann::json& j) {
     s.run.energy_interval = r.number("energy_interval", 0.0, 0.0, 1000.0);
     s.run.snapshots = static_cast<int>(r.integer("snapshots", 0, 0, 100000));
     s.run.auto_end = r.boolean("auto_end", false);
+    s.run.allow_small_target = r.boolean("allow_small_target", false);
     s.run.checkpoint_steps = static_cast<int>(r.integer("checkpoint_steps", 1000, 0, 100000000));
     r.finish();
   }
@@ -151,19 +155,34 @@ Scene parseScene(const nlohmann::json& j) {
   }
   root.finish();
 
-  // Cross-field checks.
+  // Cross-field checks. First the materials, then the target size against the predicted
+  // crater (MODEL.md 8).
+  if (s.targetMaterial().kind != MaterialKind::Granular)
+    throw SceneError("target.material = \"" + s.target.material + "\" is not a granular material");
+  if (s.projectile.present) s.projectileMaterial();
+  const CraterPrediction crater = predictCrater(s);
+  if (s.target.radius_auto) {
+    if (!crater.known) throw SceneError("target.radius = \"auto\": no crater prediction (" + crater.why_unknown + ")");
+    s.target.radius = autoTargetRadius(crater);
+    if (!depth_given) s.target.depth = s.target.radius;
+  } else if (crater.known && !s.run.allow_small_target && s.target.radius < kTargetOverCrater * crater.radius) {
+    char msg[512];
+    std::snprintf(msg, sizeof msg,
+                  "target.radius = %.4g m is below 1.5 x the predicted crater radius %.3g m (MODEL.md 8): give at "
+                  "least %.3g m or \"auto\", or set run.allow_small_target (crater run --allow-small-target) to "
+                  "accept a crater shrunk by the wall",
+                  s.target.radius, crater.radius, autoTargetRadius(crater));
+    throw SceneError(msg);
+  }
   const auto& T = s.target;
+  if (T.shell >= T.radius) throw SceneError("target.shell: must be smaller than the target radius");
   const double extent = T.shape == TargetShape::Box ? std::min({T.size_x, T.size_y, T.depth}) : std::min(T.radius, T.depth);
-  if (!T.radius_auto && extent < 4.0 * s.h)
+  if (extent < 4.0 * s.h)
     throw SceneError("resolution.h = " + std::to_string(s.h) + " is too coarse for the target (need h <= " +
                      std::to_string(extent / 4.0) + ", a quarter of its smallest extent)");
   if (s.projectile.present && s.projectile.radius < 0.5 * s.h)
     throw SceneError("projectile.radius = " + std::to_string(s.projectile.radius) +
                      " is below half the smoothing length h; no particle would represent it");
-  const Material tm = s.targetMaterial();
-  if (tm.kind != MaterialKind::Granular)
-    throw SceneError("target.material = \"" + T.material + "\" is not a granular material");
-  if (s.projectile.present) s.projectileMaterial();
   return s;
 }
 
@@ -178,7 +197,7 @@ nlohmann::json Scene::resolved() const {
     t["size_x"] = target.size_x; t["size_y"] = target.size_y; t["depth"] = target.depth;
     t["periodic"] = target.periodic;
   } else {
-    if (target.radius_auto) t["radius"] = "auto"; else t["radius"] = target.radius;
+    t["radius"] = target.radius;  // "auto" resolved to its value
     if (target.shape == TargetShape::Cylinder) t["depth"] = target.depth;
   }
   j["target"] = t;
@@ -194,6 +213,7 @@ nlohmann::json Scene::resolved() const {
   j["numerics"] = {{"kernel_correction", kernel_correction}};
   nlohmann::json r = {{"end_time", run.end_time}, {"cfl", run.cfl}, {"energy_interval", run.energy_interval},
                       {"snapshots", run.snapshots}, {"auto_end", run.auto_end},
+                      {"allow_small_target", run.allow_small_target},
                       {"checkpoint_steps", run.checkpoint_steps}};
   if (run.settle_time < 0) r["settle_time"] = "auto"; else r["settle_time"] = run.settle_time;
   j["run"] = r;

@@ -45,6 +45,9 @@ struct RunSpec {
   int snapshots = 0;            ///< VTU snapshots over the run (0: none)
   /// Stop once the crater has stopped growing (Simulation::autoEndCheck), end_time a ceiling.
   bool auto_end = false;
+  /// Run a target smaller than 1.5 x the predicted crater radius (MODEL.md 8), accepting a
+  /// crater shrunk by the wall (short runs, target-size studies); refused otherwise.
+  bool allow_small_target = false;
   /// Every this many steps the neighbour list is rebuilt and (in `crater run`) a checkpoint is
   /// written. The rebuild happens whether or not a checkpoint is written, so a run resumed from
   /// a checkpoint is bit-identical to an uninterrupted one (0: never).
@@ -55,7 +58,7 @@ struct RunSpec {
 struct DiagnosticsSpec {
   std::vector<double> probe_depths = {0.005, 0.025};
   std::vector<double> probe_distances = {0.05, 0.07, 0.09};
-  double probe_interval = 0.0;  ///< sampling interval [s] (0: end_time / 2000)
+  double probe_interval = 0.0;  ///< sampling interval [s] (0: min(end_time / 2000, h / (2 V_p(P_0))))
 };
 
 struct Scene {

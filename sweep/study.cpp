@@ -27,6 +27,14 @@ std::string hashText(const std::string& text) {
   return b;
 }
 
+std::string pointId(const nlohmann::json& resolved_scene) {
+  // A permission changes whether a run is accepted, not what it computes: allowing a small
+  // target must not give the point another id (and orphan its results).
+  nlohmann::json identity = resolved_scene;
+  if (identity.contains("run")) identity["run"].erase("allow_small_target");
+  return hashText(identity.dump());
+}
+
 json parseStrictJson(const std::string& text, const std::string& where) {
   // Duplicate keys are kept silently by most JSON readers (the last wins); in a study they are
   // almost always a mistake, so they are refused with the key's path.
@@ -291,7 +299,7 @@ std::vector<StudyPoint> expandStudy(const StudySpec& s) {
         }
         StudyPoint p;
         p.scene = parsed.resolved();
-        p.id = hashText(p.scene.dump());
+        p.id = pointId(p.scene);
         p.coords = coords;
         p.block = int(bi);
         if (index.count(p.id)) continue;  // shared by two blocks (or collapsed by --set): runs once

@@ -62,6 +62,8 @@ StudySpec loadStudy(const std::string& file, const std::vector<std::string>& ove
 std::vector<StudyPoint> expandStudy(const StudySpec& s);
 /// 16 hex digits of FNV-1a 64 over `text`.
 std::string hashText(const std::string& text);
+/// A point's id: the hash of its resolved scene without run.allow_small_target.
+std::string pointId(const nlohmann::json& resolved_scene);
 /// Parse JSON text, rejecting duplicate keys; syntax errors become one-line SceneErrors.
 nlohmann::json parseStrictJson(const std::string& text, const std::string& where);
 /// The value at a dotted path, or null.

@@ -39,10 +39,13 @@ double PointData::metric(const std::string& name, double fallback) const {
 }
 
 double experimentalA(const std::string& material) {
-  // Laboratory pi-scaling exponents on the same sands (MODEL.md 7).
-  if (material == "glass" || material == "soda_lime_glass") return -0.19;
-  if (material == "quartz" || material == "quartz_sand") return -0.18;
-  return NAN;
+  // Laboratory pi-scaling exponent on the same sand (MODEL.md 7), from the material library.
+  try {
+    const Material m = MaterialLibrary::builtin().resolve(material, 0.4, 0.25, "material");
+    return m.crater_scaling.known ? m.crater_scaling.a : NAN;
+  } catch (const SceneError&) {
+    return NAN;
+  }
 }
 
 std::vector<PointData> loadPoints(const std::string& study_file, const ViewOptions& o) {
@@ -97,6 +100,16 @@ struct MaterialSeries {
 
 /// Pi groups of every point, per target material (MODEL.md 7): rho_t is the target's reference
 /// density at the point's porosity, m_p the simulated projectile mass, r_p the scene's radius.
+/// "rz", "3d", or "3d/2" and "3d/4" for a half and a quarter through symmetry planes.
+std::string geometryOf(const PointData& p) {
+  const auto& sc = p.scene;
+  if (sc.value("geometry", "3d") == "rz") return "rz";
+  int planes = 0;
+  if (sc.contains("symmetry"))
+    for (const char* k : {"x", "y"}) planes += sc["symmetry"].value(k, false) ? 1 : 0;
+  return planes == 0 ? "3d" : planes == 1 ? "3d/2" : "3d/4";
+}
+
 std::map<std::string, MaterialSeries> piSeries(const std::vector<PointData>& pts) {
   const MaterialLibrary lib = MaterialLibrary::builtin();
   std::map<std::string, MaterialSeries> out;
@@ -139,10 +152,10 @@ std::string convergenceAxis(const std::vector<PointData>& pts, const std::string
 Table reportTable(const std::string& table, const std::vector<PointData>& pts, const std::string& axis) {
   Table t;
   if (table == "runs") {
-    t.header = {"run", "material", "v_imp_m_s", "R_rim_cm", "d_c_cm", "alpha", "B", "core_P_over_P0", "particles",
-                "wall_s"};
+    t.header = {"run", "geometry", "material", "v_imp_m_s", "R_rim_cm", "d_c_cm", "alpha", "B", "core_P_over_P0",
+                "particles", "wall_s"};
     for (const auto& p : pts)
-      t.rows.push_back({p.id.substr(0, 8), materialOf(p),
+      t.rows.push_back({p.id.substr(0, 8), geometryOf(p), materialOf(p),
                         p.scene["projectile"].is_null() ? "" : fmt(p.scene["projectile"]["speed"].get<double>()),
                         fmt(100 * p.metric("crater.rim_radius_m"), "%.3f"), fmt(100 * p.metric("crater.depth_m"), "%.3f"),
                         fmt(p.metric("diagnostics.attenuation.alpha"), "%.3f"), fmt(p.metric("diagnostics.attenuation.B"), "%.3f"),

@@ -98,7 +98,7 @@ inline std::string smallStudy(const std::string& name, double end_time = 0.003) 
     "projectile": { "shape": "cylinder", "radius": 0.005, "height": 0.01, "material": "polycarbonate",
                     "speed": 100.0, "angle_deg": 90 },
     "resolution": { "h": 0.005, "support": 2.0 }, "gravity": 9.8,
-    "run": { "end_time": )" << end_time << R"(, "checkpoint_steps": 200 } },
+    "run": { "end_time": )" << end_time << R"(, "checkpoint_steps": 200, "allow_small_target": true } },
   "grid": { "target.material": ["quartz", "glass"], "projectile.speed": [50, 100] } })";
   return s.str();
 }

@@ -1,5 +1,5 @@
-// Unit: momentum conservation in a gravity-free, boundary-free collision, and bit-identical
-// particle states for 1 and 2 threads.
+// Unit: momentum conservation in a gravity-free, boundary-free collision (3d; axial momentum in
+// rz), and bit-identical particle states for 1 and 2 threads.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -47,6 +47,44 @@ TEST(Conservation, MomentumToRoundOffInAFreeCollision) {
 }
 
 namespace {
+/// r-z: a polycarbonate disc of rings striking a pre-compressed quartz disc on the axis.
+Particles ringCollisionSetup(const Material& sand) {
+  Particles P;
+  const double h = 0.002, rho_s = sand.granular.density(1e5);
+  auto rings = [&](int nr, int nz, double z0, double rho, double vz, uint8_t mat, Body b) {
+    for (int k = 0; k < nz; ++k)
+      for (int i = 0; i < nr; ++i) {
+        const double r = (i + 0.5) * h;
+        P.add(Vec3(r, 0, z0 + (k + 0.5) * h), Vec3(0, 0, vz), rho, 2 * M_PI * r * rho * h * h, mat, false, b);
+      }
+  };
+  rings(12, 6, -6 * h, rho_s, 0.0, 0, kTarget);
+  rings(4, 4, 0.0, 1200.0, -150.0, 1, kProjectile);
+  return P;
+}
+}  // namespace
+
+TEST(Conservation, AxialMomentumToRoundOffInAnRZCollision) {
+  // The r-weighted pair forces between two rings are equal and opposite in ring mass, the
+  // viscous term included, so the axial momentum sum of the ring masses is kept to round-off.
+  const Material sand = testutil::quartz();
+  Particles P = ringCollisionSetup(sand);
+  SolverConfig cfg = testutil::plainConfig(0.002);
+  cfg.geometry = Geometry::RZ;
+  cfg.ghosts = {{GhostRule::Mirror, 0, 0.0, 0.0}};
+  RateEvaluator ev(cfg, {sand, testutil::polycarbonate()});
+  Integrator integ;
+  const double p0 = momentum(P).z();
+  double scale = 0.0;
+  for (size_t i = 0; i < P.size(); ++i) scale += P.mass[i] * P.v[i].norm();
+  for (int s = 0; s < 300; ++s) integ.step(P, ev, 1.0);
+  double moved = 0.0;
+  for (size_t i = 0; i < P.size(); ++i) if (P.body[i] == kTarget) moved = std::max(moved, P.v[i].norm());
+  EXPECT_GT(moved, 1.0);
+  EXPECT_LT(std::abs(momentum(P).z() - p0), 1e-13 * scale);
+}
+
+namespace {
 template <class Run>
 void expectThreadIndependent(Run run) {
   omp_set_num_threads(1);
@@ -73,14 +111,24 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
   });
 }
 
+namespace {
+/// The first 0.3 ms of a small impact scene with walls, gravity and settling.
+Particles shortImpact(const char* geometry) {
+  auto j = testutil::smallImpactScene(0.05, 0.005, 0.0005);
+  j["geometry"] = geometry;
+  j["run"]["settle_time"] = 0.0005;
+  Simulation sim(parseScene(j));
+  sim.prepareTarget();
+  sim.strike();
+  sim.runUntil(0.0003, false);
+  return sim.particles();
+}
+}  // namespace
+
 TEST(Determinism, ImpactSceneWithWallsGravityAndSettlingIsThreadIndependent) {
-  expectThreadIndependent([] {
-    auto j = testutil::smallImpactScene(0.05, 0.005, 0.0005);
-    j["run"]["settle_time"] = 0.0005;
-    Simulation sim(parseScene(j));
-    sim.prepareTarget();
-    sim.strike();
-    sim.runUntil(0.0003, false);
-    return sim.particles();
-  });
+  expectThreadIndependent([] { return shortImpact("3d"); });
+}
+
+TEST(Determinism, RZImpactSceneIsThreadIndependent) {
+  expectThreadIndependent([] { return shortImpact("rz"); });
 }

@@ -1,6 +1,6 @@
-// Behaviour + physics: `crater run` of the 3d quartz scene of issue 2 (100 m/s polycarbonate
-// cylinder, target radius 6 cm, h = 0.5 cm, 5 ms) finishes, stays finite and closes its energy
-// budget within 2%; the outputs carry the documented fields.
+// Behaviour + physics: `crater run` of the quartz scene of issue 2 (100 m/s polycarbonate
+// cylinder, target radius 6 cm, h = 0.5 cm, 5 ms), in 3d and in rz, finishes, stays finite and
+// closes its energy budget within 2%; the outputs carry the documented fields and diagnostics.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,17 +8,22 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-TEST(ImpactRun, QuartzScene3DClosesEnergyBudget) {
-  const auto out = std::filesystem::temp_directory_path() / ("crater_impact_" + std::to_string(::getpid()));
-  const std::string cmd = std::string(CRATER_BIN) + " run " + CRATERLAB_SOURCE_DIR +
-                          "/scenes/quick_quartz_3d.json --out " + out.string() + " --quiet --threads 2";
+namespace {
+void expectQuickImpact(const std::string& scene) {
+  const auto out = std::filesystem::temp_directory_path() / ("crater_impact_" + scene + std::to_string(::getpid()));
+  const std::string cmd = std::string(CRATER_BIN) + " run " + CRATERLAB_SOURCE_DIR + "/scenes/" + scene +
+                          ".json --out " + out.string() + " --quiet --threads 2";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   std::ifstream in(out / "result.json");
   const auto r = nlohmann::json::parse(in);
-  std::printf("quick_quartz_3d: R_rim %.4g m, d_c %.4g m, %zu particles, %ld steps, wall %.3g s, energy error %.3g%%\n",
-              r["crater"]["rim_radius_m"].get<double>(), r["crater"]["depth_m"].get<double>(),
+  std::printf("%s: R_rim %.4g m, d_c %.4g m, %zu particles, %ld steps, wall %.3g s, energy error %.3g%%\n",
+              scene.c_str(), r["crater"]["rim_radius_m"].get<double>(), r["crater"]["depth_m"].get<double>(),
               r["run"]["particles"].get<size_t>(), r["run"]["steps"].get<long>(), r["run"]["wall_s"].get<double>(),
               100 * r["run"]["energy_error"].get<double>());
+  std::printf("%s: core %.3g Pa, alpha %.3g, B %.3g, acceleration exponent %.3g\n", scene.c_str(),
+              r["diagnostics"]["core_pressure"]["peak_pa"].get<double>(),
+              r["diagnostics"]["attenuation"]["alpha"].get<double>(), r["diagnostics"]["attenuation"]["B"].get<double>(),
+              r["diagnostics"]["peak_vertical_acceleration"]["fit"]["exponent"].get<double>());
   EXPECT_LT(r["run"]["energy_error"].get<double>(), 0.02);
   EXPECT_NEAR(r["run"]["t_end_s"].get<double>(), 0.005, 1e-12);
   EXPECT_TRUE(r["crater"]["rim_found"].get<bool>());
@@ -64,6 +69,11 @@ TEST(ImpactRun, QuartzScene3DClosesEnergyBudget) {
   EXPECT_LT(d["peak_vertical_acceleration"]["fit"]["exponent"].get<double>(), 0.0);
   std::filesystem::remove_all(out);
 }
+}  // namespace
+
+TEST(ImpactRun, QuartzScene3DClosesEnergyBudget) { expectQuickImpact("quick_quartz_3d"); }
+// The same scene on the r-z half-plane: 114 ring particles instead of 2,247 (issue 3).
+TEST(ImpactRun, QuartzSceneRZClosesEnergyBudget) { expectQuickImpact("quick_quartz_rz"); }
 
 TEST(CraterCli, SoundSpeedMatchesTheGranularLaw) {
   const std::string cmd = std::string(CRATER_BIN) + " sound-speed --material quartz --pressure 1e5 --json";

@@ -93,11 +93,10 @@ TEST(PWave, DefaultCutoffSlowsTheWaveAsItsGradientMomentPredicts) {
 }
 
 
-// Disabled until the r-z geometry is validated (issue 3). Measured: the upward half of the pulse
-// travels at 0.975 V_p, planar across all 40 rings, at t = 0.1 m / V_p; by 0.2 m / V_p the axis
-// ring near the held end caps has grown spurious velocities 40 times the pulse amplitude (the
-// midpoint step amplifying the hoop mode), and the peak search finds those instead.
-TEST(PWave, DISABLED_PlaneWaveTravelsAtVpRZ) {
+// r-z: a column of rings. Before the strain rate carried the r_j / r_i weights of the
+// r-weighted momentum sum, a smooth shear mode of the axis rings next to the held end caps grew
+// by e every ~20 h / V_p at any time step and swamped the pulse by t = 0.2 m / V_p (measured).
+TEST(PWave, PlaneWaveTravelsAtVpRZ) {
   // A solid column of rings, axis mirror and outer slip wall (uniaxial strain).
   double vp;
   const double c = measureSpeed(3.0, Geometry::RZ, &vp);

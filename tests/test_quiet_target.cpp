@@ -28,9 +28,9 @@ void expectQuiet(nlohmann::json j, const char* label) {
 
 TEST(QuietTarget, ThreeDLithostaticTargetStaysQuiet) { expectQuiet(testutil::smallImpactScene(), "3d"); }
 
-// Disabled until the r-z geometry is validated (issue 3). Measured: max speed 2.6e-3 m/s but max
-// acceleration 76 m/s^2 (7.8 g) over 50 ms, against 0.074 g in 3d.
-TEST(QuietTarget, DISABLED_RZLithostaticTargetStaysQuiet) {
+// Before the r-z strain rate carried the weights of the r-weighted momentum sum this reached
+// 7.8 g (measured); the same threshold as in 3d applies.
+TEST(QuietTarget, RZLithostaticTargetStaysQuiet) {
   auto j = testutil::smallImpactScene();
   j["geometry"] = "rz";
   expectQuiet(j, "rz");

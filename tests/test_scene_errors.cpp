@@ -38,7 +38,8 @@ const char* kGood = R"({ "geometry": "3d",
               "porosity": 0.4, "poisson": 0.25 },
   "projectile": { "shape": "cylinder", "radius": 0.005, "height": 0.01, "material": "polycarbonate",
                   "speed": 100.0, "angle_deg": 90 },
-  "resolution": { "h": 0.005, "support": 2.0 }, "gravity": 9.8, "run": { "end_time": 0.3 } })";
+  "resolution": { "h": 0.005, "support": 2.0 }, "gravity": 9.8,
+  "run": { "end_time": 0.3, "allow_small_target": true } })";
 
 std::string replaced(const std::string& from, const std::string& to) {
   std::string s = kGood;
@@ -67,10 +68,17 @@ TEST(SceneErrors, EachKindGivesOneLineNamingTheFieldAndNonZeroExit) {
       {"wrong type", replaced("\"radius\": 0.06", "\"radius\": [1]"), "target.radius"},
       {"unknown shape", replaced("\"hemisphere\"", "\"donut\""), "target.shape"},
       {"unknown geometry", replaced("\"3d\"", "\"2d\""), "geometry"},
-      {"unvalidated rz geometry", replaced("\"3d\"", "\"rz\""), "geometry"},
+      {"oblique rz impact", [] { auto t = replaced("\"3d\"", "\"rz\""); return t.replace(t.find("\"angle_deg\": 90"), 15, "\"angle_deg\": 45"); }(),
+       "projectile.angle_deg"},
+      {"box target in rz", [] { auto t = replaced("\"3d\"", "\"rz\"");
+         return t.replace(t.find("\"shape\": \"hemisphere\", \"radius\": 0.06"), 37,
+                          "\"shape\": \"box\", \"size_x\": 0.1, \"depth\": 0.05"); }(), "target.shape"},
       {"poisson out of range", replaced("\"poisson\": 0.25", "\"poisson\": 0.5"), "target.poisson"},
       {"zero h", replaced("\"h\": 0.005", "\"h\": 0"), "resolution.h"},
       {"support out of range", replaced("\"support\": 2.0", "\"support\": 9"), "resolution.support"},
+      {"target too small for the predicted crater", replaced(", \"allow_small_target\": true", ""), "target.radius"},
+      {"auto radius without gravity", [] { auto t = replaced("\"radius\": 0.06", "\"radius\": \"auto\"");
+         return t.replace(t.find("\"gravity\": 9.8"), 14, "\"gravity\": 0.0"); }(), "target.radius"},
       {"target too small for h", replaced("\"radius\": 0.06", "\"radius\": 0.01"), "resolution.h"},
       {"missing resolution", replaced("\"resolution\": { \"h\": 0.005, \"support\": 2.0 },", ""), "resolution"},
       {"elastic target", replaced("\"material\": \"quartz\"", "\"material\": \"polycarbonate\""), "target.material"},

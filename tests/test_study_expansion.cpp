@@ -59,7 +59,12 @@ TEST(StudyExpansion, IdsAreHashesOfTheCanonicalScene) {
   const auto b = expandStudy(load(d, text));
   ASSERT_EQ(a.size(), 2u);
   EXPECT_EQ(a[0].id, b[0].id);  // re-expanding is idempotent
-  EXPECT_EQ(a[0].id, hashText(a[0].scene.dump()));
+  EXPECT_EQ(a[0].id, pointId(a[0].scene));
+  // A permission is not part of the identity: allowing a small target keeps the id (and the
+  // results of a point that was run before the field existed).
+  auto without = a[0].scene;
+  without["run"].erase("allow_small_target");
+  EXPECT_EQ(a[0].id, hashText(without.dump()));
   EXPECT_EQ(a[0].id.size(), 16u);
   // 100 and 100.0 are the same scene; writing a default explicitly changes nothing.
   const auto c = expandStudy(load(d, R"({ "name": "g", "base": )" + smallImpactScene().dump() +

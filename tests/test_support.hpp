@@ -16,7 +16,7 @@ inline nlohmann::json smallImpactScene(double radius = 0.06, double h = 0.005, d
                     "material": "polycarbonate", "speed": 100.0, "angle_deg": 90 },
     "resolution": { "h": 0.005, "support": 2.0 },
     "gravity": 9.8,
-    "run": { "end_time": 0.005 } })")
+    "run": { "end_time": 0.005, "allow_small_target": true } })")
       .patch(nlohmann::json::array({{{"op", "replace"}, {"path", "/target/radius"}, {"value", radius}},
                                     {{"op", "replace"}, {"path", "/resolution/h"}, {"value", h}},
                                     {{"op", "replace"}, {"path", "/run/end_time"}, {"value", end_time}}}));

@@ -22,6 +22,13 @@ struct Material {
   DruckerPrager dp{0.0};
   VonMises vm{0.0};
   double grain_bulk_modulus = 0.0;  ///< informational (granular)
+  /// Gravity-regime pi-scaling of the crater radius, pi_R = C0 pi_2^a pi_4^b (MODEL.md 7), used
+  /// only to plan a scene (predicted crater, target size), never by the solver.
+  struct CraterScaling {
+    bool known = false;
+    double a = 0.0, C0 = 0.0;
+    std::string source;
+  } crater_scaling;
 
   double referenceDensity() const { return kind == MaterialKind::Granular ? granular.rho0() : elastic.rho_ref; }
   double pressure(double rho) const {

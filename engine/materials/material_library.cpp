@@ -71,6 +71,14 @@ Material MaterialLibrary::resolve(const std::string& name, double porosity, doub
     m.dp.f = f;
     m.dp.Y0 = r.number("cohesion", 0.0, 0.0, inf);
     m.dp.Ymax = r.number("yield_cap", 1e10, 0.0, inf, false, true);
+    if (r.has("crater_scaling")) {
+      auto c = r.object("crater_scaling");
+      m.crater_scaling.known = true;
+      m.crater_scaling.a = c.number("a", -0.99, 0.0, true);
+      m.crater_scaling.C0 = c.number("C0", 0.0, 100.0, false, true);
+      m.crater_scaling.source = c.string("source", "");
+      c.finish();
+    }
     m.granular.phi0 = porosity;
     m.granular.nu_t = poisson;
   } else {

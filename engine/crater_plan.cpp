@@ -1,0 +1,147 @@
+#include "crater_plan.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "particles.hpp"
+#include "setup.hpp"
+
+namespace crater {
+
+namespace {
+/// Wall time per particle and step (two rate evaluations), measured on the 2-core machine of
+/// docs/performance.md: 0.73 us (3d quarter, 2,159 particles) and 0.91 us (rz, 205 rings) for
+/// the 8 cm quartz scene at h = 0.5 cm. Small runs cost more per particle.
+constexpr double kSecondsPerParticleStep = 0.9e-6;
+
+double projectileVolume(const ProjectileSpec& p) {
+  return p.shape == "sphere" ? 4.0 / 3.0 * M_PI * p.radius * p.radius * p.radius
+                             : M_PI * p.radius * p.radius * p.height;
+}
+}  // namespace
+
+CraterPrediction predictCrater(const Scene& s) {
+  CraterPrediction p;
+  const Material tm = s.targetMaterial();
+  if (!s.projectile.present) { p.why_unknown = "no projectile"; return p; }
+  if (!tm.crater_scaling.known) {
+    p.why_unknown = "materials." + tm.name + " has no crater_scaling (a, C0)";
+    return p;
+  }
+  if (s.gravity <= 0.0) { p.why_unknown = "gravity = 0: the gravity-regime scaling does not apply"; return p; }
+  if (s.projectile.speed <= 0.0) { p.why_unknown = "projectile.speed = 0"; return p; }
+  const Material pm = s.projectileMaterial();
+  p.a = tm.crater_scaling.a;
+  p.C0 = tm.crater_scaling.C0;
+  p.source = tm.crater_scaling.source;
+  p.mu = -2.0 * p.a / (1.0 + p.a);
+  p.b = p.mu / (3.0 * (2.0 + p.mu));  // (2 + mu - 6 nu) / (3 (2 + mu)) at nu = 1/3
+  p.rho_t = tm.referenceDensity();
+  const double rho_p = pm.referenceDensity();
+  p.m_p = rho_p * projectileVolume(s.projectile);
+  p.pi_2 = s.gravity * s.projectile.radius / (s.projectile.speed * s.projectile.speed);
+  p.pi_4 = p.rho_t / rho_p;
+  const double pi_R = p.C0 * std::pow(p.pi_2, p.a) * std::pow(p.pi_4, p.b);
+  p.radius = pi_R * std::cbrt(p.m_p / p.rho_t);
+  p.known = true;
+  return p;
+}
+
+double autoTargetRadius(const CraterPrediction& p) {
+  return std::ceil(kTargetOverCrater * p.radius / 0.005 - 1e-9) * 0.005;
+}
+
+nlohmann::json planScene(const Scene& s) {
+  nlohmann::json j;
+  const CraterPrediction p = predictCrater(s);
+  j["geometry"] = s.geometry == Geometry::RZ ? "rz" : "3d";
+  if (p.known) {
+    j["prediction"] = {{"a", p.a}, {"mu", p.mu}, {"b", p.b}, {"C0", p.C0}, {"source", p.source},
+                       {"rho_t_kg_m3", p.rho_t}, {"m_p_kg", p.m_p}, {"pi_2", p.pi_2}, {"pi_4", p.pi_4},
+                       {"crater_radius_m", p.radius}};
+  } else {
+    j["prediction"] = {{"unknown", p.why_unknown}};
+  }
+  const double need = p.known ? kTargetOverCrater * p.radius : 0.0;
+  j["checks"] = nlohmann::json::array();
+  j["checks"].push_back({{"check", "target radius >= 1.5 x predicted crater radius (MODEL.md 8)"},
+                         {"value_m", s.target.radius},
+                         {"needed_m", need},
+                         {"ok", p.known ? s.target.radius >= need : true},
+                         {"allowed_small", s.run.allow_small_target}});  // the caller may add crater_run_refuses
+  if (s.projectile.present)
+    j["checks"].push_back({{"check", "h below the projectile radius (MODEL.md 8)"},
+                           {"value_m", s.h},
+                           {"needed_m", s.projectile.radius},
+                           {"ok", s.h < s.projectile.radius}});
+  // Particles: the same construction as the run.
+  const Material tm = s.targetMaterial();
+  Particles P;
+  buildTarget(s, tm, P);
+  size_t fixed = 0;
+  for (size_t i = 0; i < P.size(); ++i) fixed += P.fixed[i] ? 1 : 0;
+  const size_t target = P.size();
+  size_t projectile = 0;
+  double c = tm.granular.vp(tm.granular.rho0() * s.gravity * s.target.depth + 1.0);
+  if (s.projectile.present) {
+    const Material pm = s.projectileMaterial();
+    projectile = buildProjectile(s, pm, P);
+    c = std::max(c, pm.elastic.vp());
+  }
+  const double speed = s.projectile.present ? s.projectile.speed : 0.0;
+  j["particles"] = {{"total", P.size()}, {"target", target}, {"wall", fixed}, {"projectile", projectile}};
+  // The Courant step of MODEL.md 1 with the fastest signal at the start (usually the
+  // projectile's elastic wave); viscosity shortens it for a while after contact.
+  const double dt = s.run.cfl * s.h / (c + speed);
+  const double steps = s.run.end_time / dt;
+  const double wall = steps * double(P.size()) * kSecondsPerParticleStep;
+  j["cost"] = {{"time_step_s", dt},
+               {"end_time_s", s.run.end_time},
+               {"steps_at_most", std::llround(steps)},
+               {"wall_s_at_most", wall},
+               {"auto_end", s.run.auto_end},
+               {"seconds_per_particle_step", kSecondsPerParticleStep}};
+  return j;
+}
+
+std::string describePlan(const nlohmann::json& j) {
+  std::string out;
+  char line[512];
+  const auto& p = j["prediction"];
+  if (p.contains("crater_radius_m")) {
+    std::snprintf(line, sizeof line,
+                  "predicted crater radius %.3g cm (pi-scaling: a = %.3g, mu = %.3g, b = %.3g, C0 = %.3g; "
+                  "pi_2 = %.3g, pi_4 = %.3g)\n  scaling source: %s\n",
+                  100 * p["crater_radius_m"].get<double>(), p["a"].get<double>(), p["mu"].get<double>(),
+                  p["b"].get<double>(), p["C0"].get<double>(), p["pi_2"].get<double>(), p["pi_4"].get<double>(),
+                  p["source"].get<std::string>().c_str());
+  } else {
+    std::snprintf(line, sizeof line, "no crater prediction: %s\n", p["unknown"].get<std::string>().c_str());
+  }
+  out += line;
+  for (const auto& c : j["checks"]) {
+    std::snprintf(line, sizeof line, "check %-4s %s: %.4g m against %.4g m%s\n",
+                  c["ok"].get<bool>() ? "ok" : "FAIL", c["check"].get<std::string>().c_str(),
+                  c["value_m"].get<double>(), c["needed_m"].get<double>(),
+                  c["ok"].get<bool>()                       ? ""
+                  : c.value("crater_run_refuses", false) ? " (crater run refuses this unless --allow-small-target)"
+                  : c.contains("allowed_small")          ? " (allowed by run.allow_small_target)"
+                                                         : "");
+    out += line;
+  }
+  const auto& n = j["particles"];
+  const auto& k = j["cost"];
+  std::snprintf(line, sizeof line,
+                "particles (%s): %zu (%zu target, %zu of them wall, %zu projectile)\n"
+                "cost: time step ~%.3g s, at most %lld steps to %.3g s%s, about %.3g s wall on 2 cores (%.2g us per "
+                "particle-step)\n",
+                j["geometry"].get<std::string>().c_str(), n["total"].get<size_t>(), n["target"].get<size_t>(),
+                n["wall"].get<size_t>(), n["projectile"].get<size_t>(), k["time_step_s"].get<double>(),
+                k["steps_at_most"].get<long long>(), k["end_time_s"].get<double>(),
+                k["auto_end"].get<bool>() ? " (auto end: usually fewer)" : "", k["wall_s_at_most"].get<double>(),
+                1e6 * k["seconds_per_particle_step"].get<double>());
+  out += line;
+  return out;
+}
+
+}  // namespace crater

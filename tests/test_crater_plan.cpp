@@ -1,0 +1,97 @@
+// Unit + behaviour: crater planning (issue 3). The predicted radius is the pi-scaling law of
+// MODEL.md 7 with the material's exponent; "radius": "auto" gives 1.5 x that (MODEL.md 8);
+// a smaller target is refused unless allowed; the plan counts the particles the run builds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "config_reader.hpp"
+#include "crater_plan.hpp"
+#include "simulation.hpp"
+#include "test_support.hpp"
+
+using namespace crater;
+
+namespace {
+nlohmann::json referenceQuartz() {
+  auto j = testutil::smallImpactScene(0.15, 0.005, 0.005);
+  j["run"].erase("allow_small_target");
+  return j;
+}
+}  // namespace
+
+TEST(CraterPlan, PredictionIsThePiScalingLawWithTheExperimentalExponent) {
+  const CraterPrediction p = predictCrater(parseScene(referenceQuartz()));
+  ASSERT_TRUE(p.known) << p.why_unknown;
+  // MODEL.md 3, 4, 7: quartz a = -0.18, rho_t = 2200 (1 - 0.4), polycarbonate cylinder 1 cm x 1 cm.
+  const double a = -0.18, mu = -2 * a / (1 + a), b = (2 + mu - 2.0) / (3 * (2 + mu));
+  const double rho_t = 2200 * 0.6, m_p = 1200 * M_PI * 0.005 * 0.005 * 0.01;
+  const double R = p.C0 * std::pow(9.8 * 0.005 / 1e4, a) * std::pow(rho_t / 1200, b) * std::cbrt(m_p / rho_t);
+  EXPECT_DOUBLE_EQ(p.a, a);
+  EXPECT_NEAR(p.b, mu / (3 * (2 + mu)), 1e-15);
+  EXPECT_NEAR(p.rho_t, rho_t, 1e-9);
+  EXPECT_NEAR(p.radius, R, 1e-12);
+  // Faster impacts make larger craters: R ~ v^(-2a).
+  auto fast = referenceQuartz();
+  fast["projectile"]["speed"] = 200.0;
+  EXPECT_NEAR(predictCrater(parseScene(fast)).radius / p.radius, std::pow(2.0, -2 * a), 1e-12);
+}
+
+TEST(CraterPlan, AutoRadiusIsOneAndAHalfCratersRoundedUp) {
+  auto j = referenceQuartz();
+  j["target"]["radius"] = "auto";
+  const Scene s = parseScene(j);
+  const double R = predictCrater(s).radius;
+  EXPECT_GE(s.target.radius, 1.5 * R);
+  EXPECT_LT(s.target.radius, 1.5 * R + 0.005);
+  EXPECT_NEAR(std::fmod(s.target.radius + 1e-12, 0.005), 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(s.target.depth, s.target.radius);
+  EXPECT_DOUBLE_EQ(s.resolved()["target"]["radius"].get<double>(), s.target.radius);  // the run sees the number
+}
+
+TEST(CraterPlan, TooSmallTargetIsRefusedUnlessAllowed) {
+  auto j = referenceQuartz();
+  j["target"]["radius"] = 0.06;  // below 1.5 x 4.2 cm
+  try {
+    parseScene(j);
+    FAIL() << "a 6 cm target for a 4.2 cm crater was accepted";
+  } catch (const SceneError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("target.radius"), std::string::npos) << m;
+    EXPECT_NE(m.find("allow_small_target"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+  j["run"]["allow_small_target"] = true;
+  EXPECT_NO_THROW(parseScene(j));
+}
+
+TEST(CraterPlan, ParticleCountIsWhatTheRunBuilds) {
+  for (const char* geometry : {"3d", "rz"}) {
+    auto j = testutil::smallImpactScene(0.04, 0.005, 0.001);
+    j["geometry"] = geometry;
+    j["run"]["settle_time"] = 0.0;  // the count, not the settled state
+    const Scene s = parseScene(j);
+    const auto plan = planScene(s);
+    Simulation sim(s);
+    sim.prepareTarget();
+    sim.strike();
+    EXPECT_EQ(plan["particles"]["total"].get<size_t>(), sim.particles().size()) << geometry;
+    EXPECT_GT(plan["cost"]["steps_at_most"].get<long long>(), 0);
+  }
+}
+
+TEST(CraterPlan, CliPlansATooSmallTargetAndSaysTheRunWouldRefuseIt) {
+  const std::string scene = std::string(CRATERLAB_SOURCE_DIR) + "/scenes/reference_quartz_rz.json";
+  const std::string cmd = std::string(CRATER_BIN) + " plan " + scene + " --set target.radius=0.05 --json";
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  ASSERT_EQ(pclose(p), 0) << out;
+  const auto j = nlohmann::json::parse(out);
+  EXPECT_FALSE(j["checks"][0]["ok"].get<bool>());
+  EXPECT_TRUE(j["checks"][0]["crater_run_refuses"].get<bool>());
+  EXPECT_EQ(j["geometry"].get<std::string>(), "rz");
+}
