@@ -110,6 +110,12 @@ std::string geometryOf(const PointData& p) {
   return planes == 0 ? "3d" : planes == 1 ? "3d/2" : "3d/4";
 }
 
+/// Legend text of one run: material, speed, geometry and h.
+std::string runLabel(const PointData& p) {
+  return materialOf(p) + " " + fmt(p.scene["projectile"]["speed"].get<double>()) + " m/s, " + geometryOf(p) +
+         ", h " + fmt(100 * p.scene["resolution"]["h"].get<double>()) + " cm";
+}
+
 std::map<std::string, MaterialSeries> piSeries(const std::vector<PointData>& pts) {
   const MaterialLibrary lib = MaterialLibrary::builtin();
   std::map<std::string, MaterialSeries> out;
@@ -234,7 +240,7 @@ json figureData(const std::string& figure, const std::vector<PointData>& pts, co
     json runs = json::array();
     for (const auto& p : pts) {
       if (!fs::exists(p.dir + "/attenuation.csv")) continue;
-      runs.push_back({{"label", materialOf(p) + " " + fmt(p.scene["projectile"]["speed"].get<double>()) + " m/s"},
+      runs.push_back({{"label", runLabel(p)},
                       {"csv", p.dir + "/attenuation.csv"},
                       {"alpha", p.metric("diagnostics.attenuation.alpha")}, {"B", p.metric("diagnostics.attenuation.B")}});
     }
@@ -243,7 +249,7 @@ json figureData(const std::string& figure, const std::vector<PointData>& pts, co
     json runs = json::array();
     for (const auto& p : pts) {
       const json& pk = p.result["diagnostics"]["peak_vertical_acceleration"];
-      json r = {{"label", materialOf(p) + " " + fmt(p.scene["projectile"]["speed"].get<double>()) + " m/s"},
+      json r = {{"label", runLabel(p)},
                 {"curve", pk.value("curve", json::array())}, {"depth_m", pk.value("depth_m", 0.0)}};
       if (pk.contains("fit")) r["fit"] = pk["fit"];
       runs.push_back(r);
