@@ -308,11 +308,18 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
       // 0.91 far from the axis at 2h; with the plain v_r / r the budget of a quick rz impact was
       // off by 56% after 1 ms, with the factor by 0.4%). The density and stress rates keep the
       // exact hoop rate v_r / r.
+      // The hoop factor grad(eta) / rho is 0.43 to 0.91 inside the sand, smaller at the free
+      // surface, and negative where a particle has neighbours only at smaller r (an isolated
+      // ring, the outer face of ejecta): there it would turn a hoop tension outward. A lone
+      // projectile ring in tension ran away at 700 m/s that way (rz, h = 0.387 cm, energy error
+      // 5e6%). The factor is kept >= 0. (R_rim at 50 ms is sensitive to this surface detail:
+      // docs/validation.md.)
+      const double hoop_scale = rz ? std::max(gr / rho, 0.0) : 0.0;
       double sB = 0.0;
       for (int x = 0; x < 3; ++x)
         for (int y = 0; y < 3; ++y) sB += S(x, y) * B[x][y];
       out.du[i] = du + sB / (rho * rho) +
-                  (rz ? (S(1, 1) - eos_.p[i]) / rho * hoop * (gr / rho) : 0.0);
+                  (rz ? (S(1, 1) - eos_.p[i]) / rho * hoop * hoop_scale : 0.0);
 
       Vec3 acc(ax, ay, az);
       // r-z hoop term -sigma_tt / (rho r), scaled by the same discrete grad(eta) / rho that the
@@ -320,7 +327,7 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
       // the axis), so that a uniform isotropic stress is in equilibrium to round-off: with the
       // analytic term the truncated 2h kernel left (1 - kappa) p / (rho r) and the axis ring 8e4
       // m/s^2 at 1e5 Pa (measured).
-      if (rz) acc.x() += (eos_.p[i] - S(1, 1)) / (rho * rho * std::max(a.x, axis_r)) * gr;
+      if (rz) acc.x() += (eos_.p[i] - S(1, 1)) / (rho * std::max(a.x, axis_r)) * hoop_scale;
       acc.z() -= cfg_.gravity;
       if (cfg_.damping_rate > 0.0) acc -= cfg_.damping_rate * P.v[i];
       if (P.fixed[i]) acc.setZero();
