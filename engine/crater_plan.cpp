@@ -10,9 +10,9 @@ namespace crater {
 
 namespace {
 /// Wall time per particle and step (two rate evaluations), measured on the 2-core machine of
-/// docs/performance.md: 0.73 us (3d quarter, 2,159 particles) and 0.91 us (rz, 205 rings) for
-/// the 8 cm quartz scene at h = 0.5 cm. Small runs cost more per particle.
-constexpr double kSecondsPerParticleStep = 0.9e-6;
+/// docs/performance.md (studies/rz_vs_3d.json): 1.20 and 1.39 us for the 3d quarter, 0.94 and
+/// 0.69 us for rz, at h = 0.5 and 0.25 cm. The 3d figure, so that the bound is not optimistic.
+constexpr double kSecondsPerParticleStep = 1.2e-6;
 
 double projectileVolume(const ProjectileSpec& p) {
   return p.shape == "sphere" ? 4.0 / 3.0 * M_PI * p.radius * p.radius * p.radius
@@ -125,7 +125,7 @@ std::string describePlan(const nlohmann::json& j) {
                   c["value_m"].get<double>(), c["needed_m"].get<double>(),
                   c["ok"].get<bool>()                       ? ""
                   : c.value("crater_run_refuses", false) ? " (crater run refuses this unless --allow-small-target)"
-                  : c.contains("allowed_small")          ? " (allowed by run.allow_small_target)"
+                  : c.value("allowed_small", false)      ? " (allowed by run.allow_small_target)"
                                                          : "");
     out += line;
   }
