@@ -64,6 +64,21 @@ def attenuation(d, ax):
     ax.set_title("Pressure when the shock reaches the container")
 
 
+def peak_pressure(d, ax):
+    for r in d["runs"]:
+        if not r["curve"]:
+            continue
+        line, = ax.loglog([c[0] for c in r["curve"]], [c[1] for c in r["curve"]], "o", ms=3, label=r["label"])
+        if "fit" in r:
+            f = r["fit"]
+            xs = f["range"]
+            ax.loglog(xs, [10 ** f["B"] * x ** (-f["alpha"]) for x in xs], "-", color=line.get_color(),
+                      label=f"fit alpha = {f['alpha']:.2f}")
+    ax.set_xlabel(r"$l / r_p$ (start position)")
+    ax.set_ylabel(r"peak $(P - P_{start}) / P_0$, $P_0 = \rho_0 g r_p$")
+    ax.set_title("Peak-pressure envelope (most shocked particle per distance)")
+
+
 def seismic(d, ax):
     for r in d["runs"]:
         if not r["curve"]:
@@ -116,7 +131,7 @@ def tradeoff(d, ax):
 def main():
     data = json.load(open(sys.argv[1]))
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
-    {"scaling": scaling, "attenuation": attenuation, "seismic": seismic, "sound-speed": sound_speed,
+    {"scaling": scaling, "attenuation": attenuation, "peak-pressure": peak_pressure, "seismic": seismic, "sound-speed": sound_speed,
      "profile": profile, "tradeoff": tradeoff}[data["figure"]](data, ax)
     if ax.get_legend_handles_labels()[0]:
         ax.legend(fontsize=7)

@@ -13,11 +13,6 @@ namespace {
 /// docs/performance.md (studies/rz_vs_3d.json): 1.20 and 1.39 us for the 3d quarter, 0.94 and
 /// 0.69 us for rz, at h = 0.5 and 0.25 cm. The 3d figure, so that the bound is not optimistic.
 constexpr double kSecondsPerParticleStep = 1.2e-6;
-
-double projectileVolume(const ProjectileSpec& p) {
-  return p.shape == "sphere" ? 4.0 / 3.0 * M_PI * p.radius * p.radius * p.radius
-                             : M_PI * p.radius * p.radius * p.height;
-}
 }  // namespace
 
 CraterPrediction predictCrater(const Scene& s) {
@@ -38,7 +33,7 @@ CraterPrediction predictCrater(const Scene& s) {
   p.b = p.mu / (3.0 * (2.0 + p.mu));  // (2 + mu - 6 nu) / (3 (2 + mu)) at nu = 1/3
   p.rho_t = tm.referenceDensity();
   const double rho_p = pm.referenceDensity();
-  p.m_p = rho_p * projectileVolume(s.projectile);
+  p.m_p = rho_p * s.projectile.volume();
   p.pi_2 = s.gravity * s.projectile.radius / (s.projectile.speed * s.projectile.speed);
   p.pi_4 = p.rho_t / rho_p;
   const double pi_R = p.C0 * std::pow(p.pi_2, p.a) * std::pow(p.pi_4, p.b);

@@ -77,6 +77,7 @@ void ImpactDiagnostics::start(const Particles& P, const RateEvaluator& ev) {
   ev.computeEos(P, eos);
   p0_ = eos.p;
   peak_az_.assign(P.size(), 0.0);
+  peak_dp_.assign(P.size(), 0.0);
   core_peak_ = 0.0;
   core_peak_t_ = 0.0;
   core_seen_ = 0;
@@ -112,19 +113,18 @@ void ImpactDiagnostics::sampleProbes(double t, const Particles& P, const Rates& 
 void ImpactDiagnostics::afterStep(double t, const Particles& P, const Rates& r, const RateEvaluator& ev) {
   if (!enabled_) return;
   const size_t n = std::min(P.size(), peak_az_.size());
+  const auto& mats = ev.materials();
+  auto pressure = [&](size_t i) { return mats[P.material[i]].pressure(P.rho[i]); };
   for (size_t i = 0; i < n; ++i) {
     if (P.body[i] != kTarget || P.fixed[i]) continue;
     const double az = r.dv[i].z();
     if (std::abs(az) > std::abs(peak_az_[i])) peak_az_[i] = az;
+    peak_dp_[i] = std::max(peak_dp_[i], pressure(i) - p0_[i]);
   }
   if (t >= next_sample_) {
     sampleProbes(t, P, r);
     next_sample_ += interval_;
   }
-  // Pressures only where they are needed (the core, and the particles next to the wall until
-  // the shock arrives), not a full equation-of-state pass every step.
-  const auto& mats = ev.materials();
-  auto pressure = [&](size_t i) { return mats[P.material[i]].pressure(P.rho[i]); };
   // Isobaric core: the peak pressure within l <= r_p of the impact point (MODEL.md 6).
   for (size_t i = 0; i < n; ++i) {
     if (P.body[i] != kTarget || P.fixed[i]) continue;
@@ -231,6 +231,44 @@ nlohmann::json ImpactDiagnostics::finish(const CraterMetrics& crater, const std:
     }
   }
   out["attenuation"] = att;
+  // ---- peak-pressure envelope ----
+  // Beside the snapshot of MODEL.md 6 (which depends on the moment the "arrival" threshold
+  // fires, and mixes the lithostatic pressure in): each particle's largest pressure rise above
+  // its start, the most strongly shocked particle of each distance bin (width h, the way the
+  // peak accelerations are binned), fitted to dP/P_0 = 10^B (l/r_p)^(-alpha) from 2 r_p (outside
+  // the isobaric core) to 2h inside the wall. Independent of any threshold or snapshot time, so
+  // it compares runs that differ in geometry or resolution like with like.
+  {
+    std::vector<double> bin_dp;
+    for (size_t i = 0; i < x0_.size() && i < peak_dp_.size(); ++i) {
+      if (peak_dp_[i] <= 0.0) continue;
+      const size_t b = size_t(x0_[i].norm() / h_);
+      if (b >= bin_dp.size()) bin_dp.resize(b + 1, 0.0);
+      bin_dp[b] = std::max(bin_dp[b], peak_dp_[i]);
+    }
+    std::vector<double> l, p;
+    nlohmann::json curve = nlohmann::json::array();
+    for (size_t b = 0; b < bin_dp.size(); ++b) {
+      if (bin_dp[b] <= 0.0) continue;
+      const double dist = (double(b) + 0.5) * h_;
+      curve.push_back({dist / r_p_, bin_dp[b] / P0_});
+      if (dist >= 2.0 * r_p_ && dist <= Rw) {
+        l.push_back(dist / r_p_);
+        p.push_back(bin_dp[b] / P0_);
+      }
+    }
+    nlohmann::json env = {{"curve_columns", {"l_over_rp", "peak_dP_over_P0"}}, {"curve", curve},
+                          {"fit_range_l_over_rp", {2.0, Rw / r_p_}}};
+    if (l.size() >= 3) {
+      const auto f = analysis::fitPowerLaw(l, p);
+      env["alpha"] = -f.exponent;
+      env["se_alpha"] = f.se_exponent;
+      env["B"] = f.log10_coefficient;
+      env["se_B"] = f.se_log10_coefficient;
+      env["fit_points"] = f.n;
+    }
+    out["peak_pressure"] = env;
+  }
   // At h > r_p / 0.8 or so no particle comes within r_p of the impact point: the core is not
   // resolved, and no number is better than a zero.
   out["core_pressure"] = {{"resolved", core_seen_ != 0}, {"P0_pa", P0_}, {"c_s0_m_s", cs0_}};
@@ -281,6 +319,7 @@ void ImpactDiagnostics::save(BinaryWriter& w) const {
   }
   w.put(t_samples_); w.put(next_sample_); w.put(x0_); w.put(p0_); w.put(peak_az_);
   w.put(core_peak_); w.put(core_peak_t_); w.put(core_seen_); w.put(arrived_); w.put(t_arrival_); w.put(att_l_); w.put(att_p_);
+  w.put(peak_dp_);
 }
 
 void ImpactDiagnostics::load(BinaryReader& r) {
@@ -297,6 +336,7 @@ void ImpactDiagnostics::load(BinaryReader& r) {
   }
   r.get(t_samples_); r.get(next_sample_); r.get(x0_); r.get(p0_); r.get(peak_az_);
   r.get(core_peak_); r.get(core_peak_t_); r.get(core_seen_); r.get(arrived_); r.get(t_arrival_); r.get(att_l_); r.get(att_p_);
+  r.get(peak_dp_);
 }
 
 }  // namespace crater

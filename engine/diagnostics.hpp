@@ -2,7 +2,8 @@
 /// @file diagnostics.hpp
 /// @brief What the reference study measured besides the crater (MODEL.md section 6): seismic
 /// probes, the signed peak vertical acceleration map, pressure attenuation when the shock
-/// reaches the container, and the isobaric-core peak pressure. Updated after every step in
+/// reaches the container (and, beside it, the peak-pressure envelope), and the isobaric-core
+/// peak pressure. Updated after every step in
 /// particle order (deterministic), saved with checkpoints.
 #include <string>
 #include <vector>
@@ -59,6 +60,7 @@ class ImpactDiagnostics {
   bool arrived_ = false;
   double t_arrival_ = 0.0;
   std::vector<double> att_l_, att_p_;  ///< snapshot at arrival: l / r_p, P / P_0
+  std::vector<double> peak_dp_;   ///< largest pressure rise above the particle's initial pressure
   void sampleProbes(double t, const Particles& P, const Rates& r);
 };
 

@@ -25,6 +25,15 @@ Material Scene::targetMaterial() const {
 }
 Material Scene::projectileMaterial() const { return library.resolve(projectile.material, "projectile.material"); }
 
+double ProjectileSpec::volume() const {
+  return shape == "sphere" ? 4.0 / 3.0 * M_PI * radius * radius * radius : M_PI * radius * radius * height;
+}
+
+double Scene::modelledFraction() const {
+  if (geometry == Geometry::RZ) return 1.0;
+  return (symmetry_x ? 0.5 : 1.0) * (symmetry_y ? 0.5 : 1.0);
+}
+
 Scene parseScene(const nlohmann::json& j) {
   Scene s;
   s.source = j;

@@ -35,6 +35,9 @@ struct ProjectileSpec {
   std::string material = "polycarbonate";
   double speed = 100.0;
   double angle_deg = 90.0;         ///< from the horizontal; 90 = vertical, downrange +x
+  /// Nominal volume of the body (cylinder or sphere): with the material density, the m_p of
+  /// the pi groups (MODEL.md 7).
+  double volume() const;
 };
 
 struct RunSpec {
@@ -79,6 +82,9 @@ struct Scene {
 
   Material targetMaterial() const;
   Material projectileMaterial() const;
+  /// Fraction of the body the particles stand for: 1 in rz and full 3d, 1/2 and 1/4 with one
+  /// and two symmetry planes.
+  double modelledFraction() const;
   /// The full scene with every default filled in, for result files and point hashing.
   nlohmann::json resolved() const;
 };

@@ -113,6 +113,7 @@ size_t buildProjectile(const Scene& s, const Material& m, Particles& P) {
   const auto xs = latticeAxis(pr.radius, h, rz || s.symmetry_x);
   const auto ys = rz ? std::vector<double>{0.0} : latticeAxis(pr.radius, h, s.symmetry_y);
   size_t added = 0;
+  const size_t first = P.size();
   for (long k = 0; (double(k) + 0.5) * h <= height + 1e-9 * h || k == 0; ++k) {
     const double zc = z0 + double(k) * h;
     for (double y : ys)
@@ -134,23 +135,28 @@ size_t buildProjectile(const Scene& s, const Material& m, Particles& P) {
   if (added == 0) {
     // The projectile is narrower than the lattice (h >= about 1.4 r_p; MODEL.md 8 says the crater
     // does not converge there, and crater run warns). It is represented by the lattice points
-    // nearest its axis, layer by layer, sharing its nominal mass rho V, so that its momentum and
-    // energy are right even though its shape is not resolved.
+    // nearest its axis, layer by layer (their masses are set below).
     const std::vector<double> near_x = rz || s.symmetry_x ? std::vector<double>{0.5 * h} : std::vector<double>{-0.5 * h, 0.5 * h};
     const std::vector<double> near_y = rz ? std::vector<double>{0.0}
                                           : (s.symmetry_y ? std::vector<double>{0.5 * h} : std::vector<double>{-0.5 * h, 0.5 * h});
-    long layers = 0;
-    for (long k = 0; (double(k) + 0.5) * h <= height + 1e-9 * h || k == 0; ++k) ++layers;
-    const double volume = pr.shape == "sphere" ? 4.0 / 3.0 * M_PI * std::pow(pr.radius, 3) : M_PI * pr.radius * pr.radius * height;
-    const double share = rz ? 1.0 : 1.0 / ((s.symmetry_x ? 2.0 : 1.0) * (s.symmetry_y ? 2.0 : 1.0));
-    const double mass = rho * volume * share / double(layers * long(near_x.size() * near_y.size()));
-    for (long k = 0; k < layers; ++k)
+    for (long k = 0; (double(k) + 0.5) * h <= height + 1e-9 * h || k == 0; ++k)
       for (double y : near_y)
         for (double x : near_x) {
-          P.add(Vec3(x, y, z0 + double(k) * h), vel, rho, mass, kProjectileMaterial, false, kProjectile);
+          P.add(Vec3(x, y, z0 + double(k) * h), vel, rho, 1.0, kProjectileMaterial, false, kProjectile);
           ++added;
         }
   }
+  // The body's mass is its nominal rho V (the m_p of the pi groups, MODEL.md 7), whatever the
+  // lattice: the lattice points inside a cylinder of radius r_p ~ h cover from 46% (rz, h = 0.387
+  // cm, r_p = 0.5 cm: one ring standing for r < h, two layers for a 1 cm height) to 127% (3d,
+  // h = r_p = 0.5 cm: four columns of h^2 for an area pi r_p^2) of its volume. The particles
+  // keep their lattice mass ratios (a ring's mass grows with its radius) and the reference
+  // density, so their volumes m / rho scale by the same factor; momentum and impact energy are
+  // then the scene's.
+  double lattice_mass = 0.0;
+  for (size_t i = first; i < P.size(); ++i) lattice_mass += P.mass[i];
+  const double scale = rho * pr.volume() * s.modelledFraction() / lattice_mass;
+  for (size_t i = first; i < P.size(); ++i) P.mass[i] *= scale;
   return added;
 }
 

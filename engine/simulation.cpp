@@ -357,7 +357,13 @@ nlohmann::json Simulation::run(const RunOptions& o) {
                                  {"x_min_m", pf.x_min}, {"x_max_m", pf.x_max}, {"cells", pf.cells},
                                  {"elongation", pf.crossrange > 0 ? pf.downrange / pf.crossrange : 0.0}};
   }
-  res["projectile"] = {{"mass_kg", projectileMass()}, {"particles", proj}, {"impact_energy_J", impact_energy_}};
+  // The whole body's mass and energy (a quarter target carries a quarter of them); the energy
+  // budget (energy.csv, run.energy_error) is of the modelled part.
+  const double fraction = scene_.modelledFraction();
+  res["projectile"] = {{"mass_kg", projectileMass() / fraction},
+                       {"particles", proj},
+                       {"impact_energy_J", impact_energy_ / fraction},
+                       {"modelled_fraction", fraction}};
   res["run"] = {{"particles", P_.size()},
                 {"moving_particles", moving},
                 {"wall_particles", fixed},

@@ -116,6 +116,16 @@ std::string runLabel(const PointData& p) {
          ", h " + fmt(100 * p.scene["resolution"]["h"].get<double>()) + " cm";
 }
 
+/// The whole projectile's mass. Results written before the engine recorded
+/// projectile.modelled_fraction hold the mass of the modelled part only (a quarter of it for
+/// "3d/4"): that inflated pi_R by 4^(1/3) for symmetric 3d runs.
+double projectileMass(const PointData& p) {
+  const double m = p.metric("projectile.mass_kg");
+  if (p.metric("projectile.modelled_fraction", 0.0) > 0.0) return m;
+  const std::string g = geometryOf(p);
+  return g == "3d/4" ? 4.0 * m : g == "3d/2" ? 2.0 * m : m;
+}
+
 std::map<std::string, MaterialSeries> piSeries(const std::vector<PointData>& pts) {
   const MaterialLibrary lib = MaterialLibrary::builtin();
   std::map<std::string, MaterialSeries> out;
@@ -128,7 +138,7 @@ std::map<std::string, MaterialSeries> piSeries(const std::vector<PointData>& pts
                                    sc["target"]["poisson"].get<double>(), "target.material");
     const Material pr = lib.resolve(sc["projectile"]["material"].get<std::string>(), "projectile.material");
     const double v = sc["projectile"]["speed"].get<double>();
-    const auto g = analysis::piGroups(R, t.referenceDensity(), p.metric("projectile.mass_kg"), sc["gravity"].get<double>(),
+    const auto g = analysis::piGroups(R, t.referenceDensity(), projectileMass(p), sc["gravity"].get<double>(),
                                       sc["projectile"]["radius"].get<double>(), v, pr.referenceDensity());
     auto& s = out[materialOf(p)];
     s.pi2.push_back(g.pi_2);
@@ -158,13 +168,14 @@ std::string convergenceAxis(const std::vector<PointData>& pts, const std::string
 Table reportTable(const std::string& table, const std::vector<PointData>& pts, const std::string& axis) {
   Table t;
   if (table == "runs") {
-    t.header = {"run", "geometry", "material", "v_imp_m_s", "R_rim_cm", "d_c_cm", "alpha", "B", "core_P_over_P0",
-                "particles", "wall_s"};
+    t.header = {"run", "geometry", "material", "v_imp_m_s", "R_rim_cm", "d_c_cm", "alpha", "B", "alpha_peak",
+                "core_P_over_P0", "particles", "wall_s"};
     for (const auto& p : pts)
       t.rows.push_back({p.id.substr(0, 8), geometryOf(p), materialOf(p),
                         p.scene["projectile"].is_null() ? "" : fmt(p.scene["projectile"]["speed"].get<double>()),
                         fmt(100 * p.metric("crater.rim_radius_m"), "%.3f"), fmt(100 * p.metric("crater.depth_m"), "%.3f"),
                         fmt(p.metric("diagnostics.attenuation.alpha"), "%.3f"), fmt(p.metric("diagnostics.attenuation.B"), "%.3f"),
+                        fmt(p.metric("diagnostics.peak_pressure.alpha"), "%.3f"),
                         fmt(p.metric("diagnostics.core_pressure.peak_over_P0"), "%.4g"), fmt(p.metric("run.particles"), "%.0f"),
                         fmt(p.metric("run.wall_s"), "%.1f")});
   } else if (table == "scaling") {
@@ -245,6 +256,16 @@ json figureData(const std::string& figure, const std::vector<PointData>& pts, co
                       {"alpha", p.metric("diagnostics.attenuation.alpha")}, {"B", p.metric("diagnostics.attenuation.B")}});
     }
     d["runs"] = runs;
+  } else if (figure == "peak-pressure") {
+    json runs = json::array();
+    for (const auto& p : pts) {
+      const json& pk = p.result["diagnostics"]["peak_pressure"];
+      if (!pk.is_object()) continue;  // results of engines before the envelope
+      json r = {{"label", runLabel(p)}, {"curve", pk.value("curve", json::array())}};
+      if (pk.contains("alpha")) r["fit"] = {{"alpha", pk["alpha"]}, {"B", pk["B"]}, {"range", pk["fit_range_l_over_rp"]}};
+      runs.push_back(r);
+    }
+    d["runs"] = runs;
   } else if (figure == "seismic") {
     json runs = json::array();
     for (const auto& p : pts) {
@@ -284,7 +305,7 @@ json figureData(const std::string& figure, const std::vector<PointData>& pts, co
     d["columns"] = t.header;
     d["rows"] = rows;
   } else {
-    throw SceneError("--figure " + figure + ": expected scaling, attenuation, seismic, sound-speed, profile or tradeoff");
+    throw SceneError("--figure " + figure + ": expected scaling, attenuation, peak-pressure, seismic, sound-speed, profile or tradeoff");
   }
   return d;
 }
@@ -332,7 +353,7 @@ int runReport(const std::string& study_file, const std::string& table, const Vie
   std::cout << reportTable(table, pts, axis).render(o.format);
   if (!figures_dir.empty()) {
     fs::create_directories(figures_dir);
-    for (const std::string f : {"scaling", "attenuation", "seismic", "sound-speed", "profile", "tradeoff"})
+    for (const std::string f : {"scaling", "attenuation", "peak-pressure", "seismic", "sound-speed", "profile", "tradeoff"})
       if (drawFigure(figureData(f, pts, axis), figures_dir + "/" + f + ".png") != 0) return 1;
   }
   return 0;
