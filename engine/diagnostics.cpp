@@ -115,6 +115,9 @@ void ImpactDiagnostics::afterStep(double t, const Particles& P, const Rates& r, 
   const size_t n = std::min(P.size(), peak_az_.size());
   const auto& mats = ev.materials();
   auto pressure = [&](size_t i) { return mats[P.material[i]].pressure(P.rho[i]); };
+  // Per-particle maxima: independent, so the same in any thread order. The pressure of the new
+  // state is one equation-of-state call per particle (a few % of a step in 3d).
+#pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) {
     if (P.body[i] != kTarget || P.fixed[i]) continue;
     const double az = r.dv[i].z();
