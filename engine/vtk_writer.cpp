@@ -29,6 +29,7 @@ void writeVtu(const std::string& file, const Particles& P, const EosState& eos, 
     for (size_t i = 0; i < n; ++i) o << f(i) << '\n';
     o << "</DataArray>\n";
   };
+  scalar("mass", [&](size_t i) { return P.mass[i]; });  // rz: the whole ring's mass
   scalar("density", [&](size_t i) { return P.rho[i]; });
   scalar("pressure", [&](size_t i) { return i < eos.p.size() ? eos.p[i] : 0.0; });
   scalar("sqrtJ2", [&](size_t i) { return std::sqrt(0.5 * P.S[i].cwiseProduct(P.S[i]).sum()); });
