@@ -25,6 +25,18 @@ execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOU
                 OUTPUT_VARIABLE CRATERLAB_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT CRATERLAB_COMMIT)
   set(CRATERLAB_COMMIT "unknown")
+else()
+  # Uncommitted changes at configure time are marked: results and checkpoints carry this.
+  execute_process(COMMAND git diff --quiet HEAD -- . WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                  RESULT_VARIABLE CRATERLAB_DIRTY ERROR_QUIET)
+  if(CRATERLAB_DIRTY)
+    set(CRATERLAB_COMMIT "${CRATERLAB_COMMIT}-dirty")
+  endif()
+  # Configure again whenever HEAD moves (a commit, a checkout), so that an incremental build
+  # does not stamp new code with the commit of its first configure.
+  if(EXISTS ${CMAKE_SOURCE_DIR}/.git/logs/HEAD)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/.git/logs/HEAD)
+  endif()
 endif()
 
 enable_testing()
