@@ -23,19 +23,25 @@ namespace crater::sweep {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-double PointData::metric(const std::string& name, double fallback) const {
+const json& PointData::node(const std::string& name) const {
+  static const json missing;
   const json* n = &result;
   size_t start = 0;
   while (start <= name.size()) {
     const size_t dot = name.find('.', start);
     const std::string part = name.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (!n->is_object() || !n->contains(part)) return fallback;
+    if (!n->is_object() || !n->contains(part)) return missing;
     n = &(*n)[part];
     if (dot == std::string::npos) break;
     start = dot + 1;
   }
-  if (n->is_boolean()) return n->get<bool>() ? 1.0 : 0.0;
-  return n->is_number() ? n->get<double>() : fallback;
+  return *n;
+}
+
+double PointData::metric(const std::string& name, double fallback) const {
+  const json& n = node(name);
+  if (n.is_boolean()) return n.get<bool>() ? 1.0 : 0.0;
+  return n.is_number() ? n.get<double>() : fallback;
 }
 
 double experimentalA(const std::string& material) {
@@ -116,15 +122,17 @@ std::string runLabel(const PointData& p) {
          ", h " + fmt(100 * p.scene["resolution"]["h"].get<double>()) + " cm";
 }
 
-/// The whole projectile's mass. Results written before the engine recorded
-/// projectile.modelled_fraction hold the mass of the modelled part only (a quarter of it for
-/// "3d/4"): that inflated pi_R by 4^(1/3) for symmetric 3d runs.
+}  // namespace
+
+// Old results: the quarter's mass inflated pi_R by 4^(1/3) for every "3d/4" run.
 double projectileMass(const PointData& p) {
   const double m = p.metric("projectile.mass_kg");
   if (p.metric("projectile.modelled_fraction", 0.0) > 0.0) return m;
   const std::string g = geometryOf(p);
   return g == "3d/4" ? 4.0 * m : g == "3d/2" ? 2.0 * m : m;
 }
+
+namespace {
 
 std::map<std::string, MaterialSeries> piSeries(const std::vector<PointData>& pts) {
   const MaterialLibrary lib = MaterialLibrary::builtin();
@@ -259,7 +267,7 @@ json figureData(const std::string& figure, const std::vector<PointData>& pts, co
   } else if (figure == "peak-pressure") {
     json runs = json::array();
     for (const auto& p : pts) {
-      const json& pk = p.result["diagnostics"]["peak_pressure"];
+      const json& pk = p.node("diagnostics.peak_pressure");
       if (!pk.is_object()) continue;  // results of engines before the envelope
       json r = {{"label", runLabel(p)}, {"curve", pk.value("curve", json::array())}};
       if (pk.contains("alpha")) r["fit"] = {{"alpha", pk["alpha"]}, {"B", pk["B"]}, {"range", pk["fit_range_l_over_rp"]}};
@@ -269,7 +277,8 @@ json figureData(const std::string& figure, const std::vector<PointData>& pts, co
   } else if (figure == "seismic") {
     json runs = json::array();
     for (const auto& p : pts) {
-      const json& pk = p.result["diagnostics"]["peak_vertical_acceleration"];
+      const json& pk = p.node("diagnostics.peak_vertical_acceleration");
+      if (!pk.is_object()) continue;
       json r = {{"label", runLabel(p)},
                 {"curve", pk.value("curve", json::array())}, {"depth_m", pk.value("depth_m", 0.0)}};
       if (pk.contains("fit")) r["fit"] = pk["fit"];

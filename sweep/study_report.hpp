@@ -16,6 +16,8 @@ struct PointData {
   nlohmann::json coords, scene, result;
   std::string dir;
   double metric(const std::string& name, double fallback = NAN) const;
+  /// A result.json entry by dotted path ("diagnostics.peak_pressure"); null when absent.
+  const nlohmann::json& node(const std::string& name) const;
 };
 
 /// Finished points of a study (status done), in expansion order.
@@ -31,6 +33,10 @@ int runReport(const std::string& study_file, const std::string& table, const Vie
               const std::string& figures_dir, const std::string& axis);
 int runPlot(const std::string& study_file, const std::string& figure, const std::string& out, const ViewOptions& o,
             const std::string& axis);
+
+/// The whole projectile's mass of a point [kg]. Results written before the engine recorded
+/// projectile.modelled_fraction hold the modelled part's mass (a quarter for "3d/4").
+double projectileMass(const PointData& p);
 
 /// The experimental pi-scaling exponent a of MODEL.md 7 for a material (NaN when unknown).
 double experimentalA(const std::string& material);
