@@ -36,6 +36,18 @@ nlohmann::json fitJson(const analysis::PowerLawFit& f) {
           {"se_exponent", f.se_exponent}, {"n", f.n}};
 }
 
+/// Fits P/P_0 = 10^B (l/r_p)^(-alpha) (MODEL.md 6) and stores alpha, B, their standard errors
+/// and the point count in `j`; nothing with fewer than 3 points.
+void putAttenuationFit(nlohmann::json& j, const std::vector<double>& l, const std::vector<double>& p) {
+  if (l.size() < 3) return;
+  const auto f = analysis::fitPowerLaw(l, p);
+  j["alpha"] = -f.exponent;
+  j["se_alpha"] = f.se_exponent;
+  j["B"] = f.log10_coefficient;
+  j["se_B"] = f.se_log10_coefficient;
+  j["fit_points"] = f.n;
+}
+
 }  // namespace
 
 void ImpactDiagnostics::configure(const Scene& s, const Material& target, const RateEvaluator& ev) {
@@ -223,15 +235,7 @@ nlohmann::json ImpactDiagnostics::finish(const CraterMetrics& crater, const std:
         l.push_back(att_l_[i]);
         p.push_back(att_p_[i]);
       }
-    if (l.size() >= 3) {
-      const auto f = analysis::fitPowerLaw(l, p);
-      // P/P_0 = 10^B (l/r_p)^(-alpha)
-      att["alpha"] = -f.exponent;
-      att["se_alpha"] = f.se_exponent;
-      att["B"] = f.log10_coefficient;
-      att["se_B"] = f.se_log10_coefficient;
-      att["fit_points"] = f.n;
-    }
+    putAttenuationFit(att, l, p);
   }
   out["attenuation"] = att;
   // ---- peak-pressure envelope ----
@@ -262,14 +266,7 @@ nlohmann::json ImpactDiagnostics::finish(const CraterMetrics& crater, const std:
     }
     nlohmann::json env = {{"curve_columns", {"l_over_rp", "peak_dP_over_P0"}}, {"curve", curve},
                           {"fit_range_l_over_rp", {2.0, Rw / r_p_}}};
-    if (l.size() >= 3) {
-      const auto f = analysis::fitPowerLaw(l, p);
-      env["alpha"] = -f.exponent;
-      env["se_alpha"] = f.se_exponent;
-      env["B"] = f.log10_coefficient;
-      env["se_B"] = f.se_log10_coefficient;
-      env["fit_points"] = f.n;
-    }
+    putAttenuationFit(env, l, p);
     out["peak_pressure"] = env;
   }
   // At h > r_p / 0.8 or so no particle comes within r_p of the impact point: the core is not
