@@ -128,7 +128,7 @@ void ImpactDiagnostics::afterStep(double t, const Particles& P, const Rates& r, 
   const auto& mats = ev.materials();
   auto pressure = [&](size_t i) { return mats[P.material[i]].pressure(P.rho[i]); };
   // Per-particle maxima: independent, so the same in any thread order. The pressure of the new
-  // state is one equation-of-state call per particle (a few % of a step in 3d).
+  // state is one equation-of-state call per particle (below run-to-run noise: docs/performance.md).
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) {
     if (P.body[i] != kTarget || P.fixed[i]) continue;

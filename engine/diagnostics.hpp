@@ -3,8 +3,7 @@
 /// @brief What the reference study measured besides the crater (MODEL.md section 6): seismic
 /// probes, the signed peak vertical acceleration map, pressure attenuation when the shock
 /// reaches the container (and, beside it, the peak-pressure envelope), and the isobaric-core
-/// peak pressure. Updated after every step in
-/// particle order (deterministic), saved with checkpoints.
+/// peak pressure. Updated after every step, per particle (deterministic), saved with checkpoints.
 #include <string>
 #include <vector>
 #include <nlohmann/json.hpp>

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "setup.hpp"
 #include "test_support.hpp"
@@ -49,9 +50,11 @@ TEST(ProjectileMass, IsTheNominalMassWhateverTheLatticeAndGeometry) {
       EXPECT_NEAR(pz / f, -m_p * 100.0, 1e-10 * m_p * 100.0) << g.name << " h = " << h;
       EXPECT_NEAR(E / f, 0.5 * m_p * 1e4, 1e-10 * m_p * 1e4) << g.name << " h = " << h;
       // Rings keep their lattice mass ratios: mass per unit radius is the same for every ring.
-      if (s.geometry == Geometry::RZ)
-        for (size_t i = 1; i < P.size(); ++i)
+      if (s.geometry == Geometry::RZ) {
+        for (size_t i = 1; i < P.size(); ++i) {
           EXPECT_NEAR(P.mass[i] / P.x[i].x(), P.mass[0] / P.x[0].x(), 1e-12 * P.mass[0] / P.x[0].x());
+        }
+      }
       // The particles keep the reference density (no pressure at rest).
       for (size_t i = 0; i < P.size(); ++i) EXPECT_DOUBLE_EQ(P.rho[i], rho);
     }
