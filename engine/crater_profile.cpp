@@ -6,31 +6,79 @@
 
 namespace crater {
 
+namespace {
+
+/// The top of one column of particles: its highest particle that sits on a connected column. A
+/// particle (or clump) above a vertical gap wider than max_gap is in flight.
+double columnTop(std::vector<double>& z, double max_gap) {
+  std::sort(z.begin(), z.end(), std::greater<double>());
+  size_t k = 0;
+  while (k + 1 < z.size() && z[k] - z[k + 1] > max_gap) ++k;
+  return z[k];
+}
+
+bool grounded(const Particles& P, const std::vector<int>& neighbours, const ProfileOptions& o, size_t i) {
+  return P.body[i] == kTarget && !P.fixed[i] && neighbours[i] >= o.min_neighbours;  // else airborne
+}
+
+}  // namespace
+
+std::vector<SurfaceColumn> surfaceColumns(const Particles& P, const std::vector<int>& neighbours,
+                                          const ProfileOptions& o) {
+  // Columns are the cells of an h-wide horizontal grid aligned with the initial lattice (its
+  // points sit at cell centres); in rz the column of bin b is the rings with r in [b h, (b+1) h).
+  const long n = long(std::ceil(o.r_max / o.bin));
+  const long nx0 = o.rings ? 0 : -n, ny0 = o.rings ? 0 : -n;
+  const size_t nx = size_t(n - nx0), ny = o.rings ? 1 : size_t(n - ny0);
+  std::vector<std::vector<double>> col(nx * ny);
+  for (size_t i = 0; i < P.size(); ++i) {
+    if (!grounded(P, neighbours, o, i)) continue;
+    const Vec3& x = P.x[i];
+    const long ix = long(std::floor((o.rings ? std::abs(x.x()) : x.x()) / o.bin)) - nx0;
+    const long iy = o.rings ? 0 : long(std::floor(x.y() / o.bin)) - ny0;
+    if (ix < 0 || iy < 0 || ix >= long(nx) || iy >= long(ny)) continue;
+    col[size_t(ix) * ny + size_t(iy)].push_back(x.z());
+  }
+  std::vector<SurfaceColumn> out;
+  for (size_t ix = 0; ix < nx; ++ix)
+    for (size_t iy = 0; iy < ny; ++iy) {
+      auto& c = col[ix * ny + iy];
+      if (c.empty()) continue;
+      SurfaceColumn s;
+      s.x = (double(long(ix) + nx0) + 0.5) * o.bin;
+      s.y = o.rings ? 0.0 : (double(long(iy) + ny0) + 0.5) * o.bin;
+      s.top = columnTop(c, o.max_gap);
+      out.push_back(s);
+    }
+  return out;
+}
+
 SurfaceProfile surfaceProfile(const Particles& P, const std::vector<int>& neighbours, const ProfileOptions& o) {
   SurfaceProfile prof;
   prof.bin = o.bin;
   const size_t nb = size_t(std::ceil(o.r_max / o.bin));
-  std::vector<std::vector<double>> col(nb);
-  for (size_t i = 0; i < P.size(); ++i) {
-    if (P.body[i] != kTarget || P.fixed[i]) continue;
-    if (neighbours[i] < o.min_neighbours) continue;  // isolated: airborne
-    const Vec3& x = P.x[i];
-    const double r = std::hypot(x.x(), x.y());  // horizontal distance from the impact axis
-    const size_t b = size_t(r / o.bin);
-    if (b < nb) col[b].push_back(x.z());
+  // The surface of a radial bin is the median of the tops of the columns whose centres lie in it
+  // (MODEL.md 6: z_s(r), the profile of a typical cut through the crater). In rz a bin is one
+  // column of rings, already the azimuthal average. In 3d a bin at radius r holds ~2 pi r / h
+  // columns (a quarter of that in a quarter target); their highest top is an extreme-value
+  // statistic that rises with the number of columns, so with r and with resolution: on the
+  // quartz 100 m/s scene at h = 0.5 cm it put a 1.03 cm "rim" 5.7 cm out where the median cut
+  // has 0.36 cm at 4.8 cm (docs/validation.md). The median is mirror-invariant, so a quarter
+  // target and the full one give the same profile.
+  std::vector<std::vector<double>> tops(nb);
+  for (const SurfaceColumn& c : surfaceColumns(P, neighbours, o)) {
+    const size_t b = size_t(std::hypot(c.x, c.y) / o.bin);
+    if (b < nb) tops[b].push_back(c.top);
   }
   prof.r.resize(nb);
   prof.z.assign(nb, std::numeric_limits<double>::quiet_NaN());
   for (size_t b = 0; b < nb; ++b) {
     prof.r[b] = (double(b) + 0.5) * o.bin;
-    auto& c = col[b];
-    if (c.empty()) continue;
-    std::sort(c.begin(), c.end(), std::greater<double>());
-    // The surface is the highest particle that sits on a connected column: a particle (or clump)
-    // above a vertical gap wider than max_gap is in flight.
-    size_t k = 0;
-    while (k + 1 < c.size() && c[k] - c[k + 1] > o.max_gap) ++k;
-    prof.z[b] = c[k];
+    auto& t = tops[b];
+    if (t.empty()) continue;
+    std::sort(t.begin(), t.end());
+    const size_t m = t.size() / 2;
+    prof.z[b] = t.size() % 2 ? t[m] : 0.5 * (t[m - 1] + t[m]);
   }
   // A bin standing more than two bin widths above both neighbours is steeper than 63 degrees on
   // both sides: no resting sand heap is (the angle of repose is about 35 degrees). It is a column
@@ -48,32 +96,15 @@ SurfaceProfile surfaceProfile(const Particles& P, const std::vector<int>& neighb
 
 CraterPlanform measurePlanform(const Particles& P, const std::vector<int>& neighbours, const ProfileOptions& o,
                                double level, bool mirror_x, bool mirror_y) {
-  const long n = long(std::ceil(o.r_max / o.bin));
-  const long ny0 = mirror_y ? 0 : -n;
-  const size_t nx = size_t(2 * n), ny = size_t(n - ny0);
-  std::vector<std::vector<double>> col(nx * ny);
-  for (size_t i = 0; i < P.size(); ++i) {
-    if (P.body[i] != kTarget || P.fixed[i] || neighbours[i] < o.min_neighbours) continue;
-    const long ix = long(std::floor(P.x[i].x() / o.bin)) + n, iy = long(std::floor(P.x[i].y() / o.bin)) - ny0;
-    if (ix < 0 || iy < 0 || ix >= long(nx) || iy >= long(ny)) continue;
-    col[size_t(ix) * ny + size_t(iy)].push_back(P.x[i].z());
-  }
   CraterPlanform pf;
   double xmin = 1e30, xmax = -1e30, ymin = 1e30, ymax = -1e30;
-  for (size_t ix = 0; ix < nx; ++ix)
-    for (size_t iy = 0; iy < ny; ++iy) {
-      auto& c = col[ix * ny + iy];
-      if (c.empty()) continue;
-      const double xc = (double(long(ix) - n) + 0.5) * o.bin, yc = (double(long(iy) + ny0) + 0.5) * o.bin;
-      if (std::hypot(xc, yc) > 0.9 * o.r_max) continue;  // away from the container wall
-      std::sort(c.begin(), c.end(), std::greater<double>());
-      size_t k = 0;
-      while (k + 1 < c.size() && c[k] - c[k + 1] > o.max_gap) ++k;
-      if (c[k] >= level - 0.5 * o.bin) continue;
-      ++pf.cells;
-      xmin = std::min(xmin, xc); xmax = std::max(xmax, xc);
-      ymin = std::min(ymin, yc); ymax = std::max(ymax, yc);
-    }
+  for (const SurfaceColumn& c : surfaceColumns(P, neighbours, o)) {
+    if (std::hypot(c.x, c.y) > 0.9 * o.r_max) continue;  // away from the container wall
+    if (c.top >= level - 0.5 * o.bin) continue;
+    ++pf.cells;
+    xmin = std::min(xmin, c.x); xmax = std::max(xmax, c.x);
+    ymin = std::min(ymin, c.y); ymax = std::max(ymax, c.y);
+  }
   if (pf.cells == 0) return pf;
   pf.found = true;
   pf.x_min = xmin - 0.5 * o.bin;

@@ -27,7 +27,17 @@ struct ProfileOptions {
   double r_max = 0.0;          ///< profile extent
   int min_neighbours = 0;      ///< fewer neighbours: airborne
   double max_gap = 0.0;        ///< a particle above a vertical gap larger than this is airborne
+  bool rings = false;          ///< rz: particles are rings at r = x, one column per radial bin
 };
+
+/// One column of the surface: the highest grounded target particle of an h-wide cell (3d) or
+/// radial bin (rz), below any gap wider than max_gap.
+struct SurfaceColumn {
+  double x = 0.0, y = 0.0;  ///< cell centre [m] (rz: the bin centre radius, y = 0)
+  double top = 0.0;         ///< surface height [m]
+};
+std::vector<SurfaceColumn> surfaceColumns(const Particles& P, const std::vector<int>& neighbours,
+                                          const ProfileOptions& o);
 
 /// Plan view of the crater (3d): the cells of an h-wide horizontal grid whose surface lies more
 /// than h/2 below the pre-impact level, and their extents along x (downrange of an oblique
@@ -42,7 +52,8 @@ struct CraterPlanform {
 CraterPlanform measurePlanform(const Particles& P, const std::vector<int>& neighbours, const ProfileOptions& o,
                                double level, bool mirror_x, bool mirror_y);
 
-/// The surface of the target (non-fixed target particles) as a function of horizontal distance.
+/// The surface of the target (non-fixed target particles) as a function of horizontal distance:
+/// per radial bin, the median of the tops of the columns centred in it.
 SurfaceProfile surfaceProfile(const Particles& P, const std::vector<int>& neighbours, const ProfileOptions& o);
 /// Rim and depth of the final profile relative to the pre-impact profile.
 CraterMetrics measureCrater(const SurfaceProfile& initial, const SurfaceProfile& final_profile);

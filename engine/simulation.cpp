@@ -264,6 +264,7 @@ ProfileOptions Simulation::profileOptions() const {
   const double bulk = scene_.geometry == Geometry::RZ ? M_PI * rc * rc : 4.0 / 3.0 * M_PI * rc * rc * rc;
   o.min_neighbours = int(0.25 * bulk);
   o.max_gap = 2.0 * scene_.h;
+  o.rings = scene_.geometry == Geometry::RZ;
   return o;
 }
 
