@@ -31,6 +31,15 @@ PiScalingFit fitPiScaling(const std::vector<double>& pi_2, const std::vector<dou
   return f;
 }
 
+double C0AtExponent(const std::vector<double>& pi_2, const std::vector<double>& pi_R, double pi_4, double a,
+                    double nu) {
+  const double mu = -2.0 * a / (1.0 + a);
+  const double b = (2.0 + mu - 6.0 * nu) / (3.0 * (2.0 + mu));
+  double log_sum = 0.0;
+  for (size_t i = 0; i < pi_2.size(); ++i) log_sum += std::log(pi_R[i] / (std::pow(pi_2[i], a) * std::pow(pi_4, b)));
+  return pi_2.empty() ? 0.0 : std::exp(log_sum / double(pi_2.size()));
+}
+
 double seismicRegionRadius(double f, double P_c0, double rho0, double g, double r_p, double v, double c_s0,
                            double alpha, double beta) {
   return r_p * std::pow((1.0 / f - 1.0) * P_c0 / (rho0 * g * r_p), 1.0 / alpha) * std::pow(v / c_s0, beta / alpha);

@@ -29,6 +29,12 @@ struct PiScalingFit {
 PiScalingFit fitPiScaling(const std::vector<double>& pi_2, const std::vector<double>& pi_R, double pi_4,
                           double nu = 1.0 / 3.0);
 
+/// C0 at a given exponent a (e.g. the experiments'): the geometric mean over the points of
+/// pi_R / (pi_2^a pi_4^b), b = b(a) as in fitPiScaling. This is the crater-planning C0 of the
+/// material library (crater plan), from a velocity series whose own fitted a is uncertain.
+double C0AtExponent(const std::vector<double>& pi_2, const std::vector<double>& pi_R, double pi_4, double a,
+                    double nu = 1.0 / 3.0);
+
 /// R_w / r_p = [ (1/f - 1) P_c0 / (rho_0 g r_p) ]^(1/alpha) (v / c_s0)^(beta/alpha) (MODEL.md 7).
 double seismicRegionRadius(double f, double P_c0, double rho0, double g, double r_p, double v, double c_s0,
                            double alpha, double beta);

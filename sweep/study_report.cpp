@@ -101,6 +101,7 @@ std::string materialOf(const PointData& p) { return p.scene["target"]["material"
 
 struct MaterialSeries {
   std::vector<double> pi2, piR, pi4, v, core, cs0;
+  std::vector<bool> target_ok;  ///< target radius >= 1.5 R_rim (MODEL.md 8): the wall did not shrink it
   std::vector<std::string> ids;
 };
 
@@ -155,6 +156,8 @@ std::map<std::string, MaterialSeries> piSeries(const std::vector<PointData>& pts
     s.v.push_back(v);
     s.core.push_back(p.metric("diagnostics.core_pressure.peak_over_P0"));
     s.cs0.push_back(p.metric("diagnostics.core_pressure.c_s0_m_s"));
+    const auto& tr = sc["target"].contains("radius") ? sc["target"]["radius"] : json();
+    s.target_ok.push_back(!tr.is_number() || tr.get<double>() >= 1.5 * R);
     s.ids.push_back(p.id);
   }
   return out;
@@ -187,7 +190,8 @@ Table reportTable(const std::string& table, const std::vector<PointData>& pts, c
                         fmt(p.metric("diagnostics.core_pressure.peak_over_P0"), "%.4g"), fmt(p.metric("run.particles"), "%.0f"),
                         fmt(p.metric("run.wall_s"), "%.1f")});
   } else if (table == "scaling") {
-    t.header = {"material", "points", "a", "a_experiment", "mu", "b", "mu/(3(2+mu))", "C0", "A_core", "beta_core"};
+    t.header = {"material", "points", "a", "a_experiment", "mu", "b", "mu/(3(2+mu))", "C0", "C0_at_a_experiment",
+                "A_core", "beta_core"};
     for (const auto& [mat, s] : piSeries(pts)) {
       std::set<double> speeds(s.v.begin(), s.v.end());
       if (speeds.size() < 2) {
@@ -209,9 +213,18 @@ Table reportTable(const std::string& table, const std::vector<PointData>& pts, c
         A = fmt(c.coefficient(), "%.4g");
         beta = pm(c.exponent, c.se_exponent);
       }
+      // The planning C0 (material library, crater plan): at the experiments' a, over the points
+      // whose target was at least 1.5 x their crater (MODEL.md 8).
+      std::string c0_exp = "";
+      std::vector<double> p2, pR;
+      for (size_t i = 0; i < s.v.size(); ++i)
+        if (s.target_ok[i]) { p2.push_back(s.pi2[i]); pR.push_back(s.piR[i]); }
+      if (std::isfinite(experimentalA(mat)) && !p2.empty())
+        c0_exp = fmt(analysis::C0AtExponent(p2, pR, pi4, experimentalA(mat)), "%.3f") + " (" +
+                 std::to_string(p2.size()) + " of " + std::to_string(s.v.size()) + ")";
       t.rows.push_back({mat, std::to_string(f.n), pm(f.a, f.se_a), fmt(experimentalA(mat), "%.2f"), pm(f.mu, f.se_mu),
                         pm(f.b, f.se_b, "%.4f"), fmt(f.mu / (3 * (2 + f.mu)), "%.4f"),
-                        fmt(f.C0, "%.4g") + " (±" + fmt(f.se_log10_C0, "%.2f") + " dex)", A, beta});
+                        fmt(f.C0, "%.4g") + " (±" + fmt(f.se_log10_C0, "%.2f") + " dex)", c0_exp, A, beta});
     }
   } else if (table == "convergence") {
     const std::string ax = convergenceAxis(pts, axis);

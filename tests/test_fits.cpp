@@ -69,6 +69,15 @@ TEST(Fits, PiScalingRecoversTheExponents) {
   EXPECT_NEAR(f.b, f.mu / (3 * (2 + f.mu)), 1e-12);
   EXPECT_NEAR(f.b, b, 1e-9);
   EXPECT_NEAR(f.C0, C0, 1e-9);
+  // The planning C0 at the true exponent is C0; at another exponent it is the geometric mean of
+  // the ratios, so a scatter of x1.2 and /1.2 about the law cancels.
+  EXPECT_NEAR(C0AtExponent(p2, pR, pi4, a), C0, 1e-12);
+  std::vector<double> scattered = pR;
+  scattered[0] *= 1.2;
+  scattered[1] /= 1.2;
+  EXPECT_NEAR(C0AtExponent(p2, scattered, pi4, a), C0, 1e-12);
+  const double a2 = -0.18, b2 = (-2 * a2 / (1 + a2)) / (3 * (2 + -2 * a2 / (1 + a2)));
+  EXPECT_NEAR(C0AtExponent({p2[0]}, {pR[0]}, pi4, a2), pR[0] / (std::pow(p2[0], a2) * std::pow(pi4, b2)), 1e-12);
   // Groups from dimensional quantities.
   const auto g = piGroups(0.05, 1500.0, 0.001, 9.8, 0.005, 100.0, 1200.0);
   EXPECT_NEAR(g.pi_R, 0.05 * std::cbrt(1.5e6), 1e-12);

@@ -1,0 +1,101 @@
+// Unit: the crater measurement of MODEL.md 6 on synthetic surfaces. The same axisymmetric crater
+// sampled as 3d columns and as rz rings gives the same rim; a quarter of the 3d target gives the
+// full target's profile; loose grains resting here and there on the ejecta blanket (one in a
+// few dozen columns of a bin, from just outside the crest) do not move the rim, as they did when
+// a 3d bin's surface was the highest of its columns.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "crater_profile.hpp"
+
+using namespace crater;
+
+namespace {
+constexpr double kH = 0.0025, kR = 0.08;
+
+/// Bowl of depth 2 cm and radius 3 cm with a 0.5 cm rim ridge at 3.6 cm.
+double surface(double r) {
+  const double bowl = r < 0.03 ? -0.02 * (1.0 - (r / 0.03) * (r / 0.03)) : 0.0;
+  return bowl + 0.005 * std::exp(-std::pow((r - 0.036) / 0.006, 2));
+}
+
+/// A column of particles spaced h from below the surface up to its top.
+void addColumn(Particles& P, double x, double y, double top) {
+  for (int k = 0; k < 12; ++k) P.add(Vec3(x, y, top - k * kH), Vec3::Zero(), 1600.0, 1.0, 0, false, kTarget);
+}
+
+enum class Sampling { Full3d, Quarter3d, Rings };
+
+Particles target(Sampling s, bool flat, bool loose_grains) {
+  Particles P;
+  const int n = int(kR / kH);
+  if (s == Sampling::Rings) {
+    for (int i = 0; i < n; ++i) addColumn(P, (i + 0.5) * kH, 0.0, flat ? 0.0 : surface((i + 0.5) * kH));
+    return P;
+  }
+  const int i0 = s == Sampling::Quarter3d ? 0 : -n;
+  for (int i = i0; i < n; ++i)
+    for (int j = i0; j < n; ++j) {
+      const double x = (i + 0.5) * kH, y = (j + 0.5) * kH, r = std::hypot(x, y);
+      if (r > kR) continue;
+      const double top = flat ? 0.0 : surface(r);
+      addColumn(P, x, y, top);
+      // About one column in 23 beyond the rim carries a grain resting on its top (no gap: it is
+      // grounded, not in flight); chosen by the column's mirror-folded indices, so every quadrant
+      // has the same grains.
+      const int fi = i < 0 ? -i - 1 : i, fj = j < 0 ? -j - 1 : j;
+      if (loose_grains && r > 0.038 && r < 0.07 && (7 * fi + 13 * fj) % 23 == 0)
+        P.add(Vec3(x, y, top + kH), Vec3::Zero(), 1600.0, 1.0, 0, false, kTarget);
+    }
+  return P;
+}
+
+ProfileOptions options(bool rings) {
+  ProfileOptions o;
+  o.bin = kH;
+  o.r_max = kR;
+  o.min_neighbours = 1;
+  o.max_gap = 2.0 * kH;
+  o.rings = rings;
+  return o;
+}
+
+CraterMetrics measure(Sampling s, bool loose_grains, SurfaceProfile* profile = nullptr) {
+  const bool rings = s == Sampling::Rings;
+  const Particles flat = target(s, true, false), crater = target(s, false, loose_grains);
+  const std::vector<int> nb_flat(flat.size(), 100), nb(crater.size(), 100);
+  const SurfaceProfile fin = surfaceProfile(crater, nb, options(rings));
+  if (profile) *profile = fin;
+  return measureCrater(surfaceProfile(flat, nb_flat, options(rings)), fin);
+}
+}  // namespace
+
+TEST(CraterProfile, ColumnsAndRingsOfTheSameCraterGiveTheSameRim) {
+  const CraterMetrics full = measure(Sampling::Full3d, false), rings = measure(Sampling::Rings, false);
+  std::printf("R_rim 3d %.5g m, rz %.5g m; d_c 3d %.5g m, rz %.5g m\n", full.rim_radius, rings.rim_radius,
+              full.depth, rings.depth);
+  ASSERT_TRUE(full.found && rings.found);
+  EXPECT_NEAR(rings.rim_radius, 0.036, 0.5 * kH);  // the ridge's crest
+  EXPECT_NEAR(full.rim_radius, rings.rim_radius, 0.5 * kH);
+  EXPECT_NEAR(full.depth, rings.depth, 0.5 * kH);
+}
+
+TEST(CraterProfile, QuarterTargetGivesTheFullTargetsProfile) {
+  SurfaceProfile full, quarter;
+  measure(Sampling::Full3d, true, &full);
+  measure(Sampling::Quarter3d, true, &quarter);
+  ASSERT_EQ(full.z.size(), quarter.z.size());
+  for (size_t b = 0; b < full.z.size(); ++b) {
+    if (std::isnan(full.z[b])) { EXPECT_TRUE(std::isnan(quarter.z[b])) << "bin " << b; continue; }
+    EXPECT_EQ(full.z[b], quarter.z[b]) << "bin " << b;
+  }
+}
+
+TEST(CraterProfile, LooseGrainsOnTheBlanketDoNotMoveTheRim) {
+  const CraterMetrics clean = measure(Sampling::Full3d, false), grains = measure(Sampling::Full3d, true);
+  std::printf("R_rim without grains %.5g m, with grains %.5g m\n", clean.rim_radius, grains.rim_radius);
+  ASSERT_TRUE(grains.found);
+  EXPECT_EQ(grains.rim_radius, clean.rim_radius);
+  EXPECT_EQ(grains.rim_height, clean.rim_height);
+}
