@@ -108,10 +108,14 @@ def sound_speed(d, ax):
 def profile(d, ax):
     for r in d["runs"]:
         c = read_csv(r["csv"])
-        ax.plot([100 * x for x in c["r_m"]], [100 * z for z in c["z_surface_m"]], "-", label=r["label"])
+        # Height above the pre-impact surface (the start lattice's top sits h/2 below z = 0).
+        dz = [100 * (z - z0) for z, z0 in zip(c["z_surface_m"], c["z_initial_m"])]
+        line, = ax.plot([100 * x for x in c["r_m"]], dz, "-", label=r["label"])
+        if r.get("R_rim_m", 0) > 0:
+            ax.axvline(100 * r["R_rim_m"], color=line.get_color(), ls=":", lw=0.8)
     ax.axhline(0.0, color="k", lw=0.5)
-    ax.set_xlabel("r [cm]")
-    ax.set_ylabel("surface height [cm]")
+    ax.set_xlabel("r [cm] (dotted: R_rim)")
+    ax.set_ylabel("height above the pre-impact surface [cm]")
     ax.set_title("Crater profiles")
 
 

@@ -315,9 +315,11 @@ json figureData(const std::string& figure, const std::vector<PointData>& pts, co
     d["materials"] = mats;
   } else if (figure == "profile") {
     json runs = json::array();
-    for (const auto& p : pts)
-      runs.push_back({{"label", p.coords.dump()}, {"csv", p.dir + "/profile.csv"},
-                      {"R_rim_m", p.metric("crater.rim_radius_m")}});
+    for (const auto& p : pts) {
+      std::string label;  // the point's grid coordinates, "field=value, ..."
+      for (const auto& [k, v] : p.coords.items()) label += (label.empty() ? "" : ", ") + k + "=" + v.dump();
+      runs.push_back({{"label", label}, {"csv", p.dir + "/profile.csv"}, {"R_rim_m", p.metric("crater.rim_radius_m")}});
+    }
     d["runs"] = runs;
   } else if (figure == "tradeoff") {
     const Table t = reportTable("convergence", pts, axis);
