@@ -21,7 +21,13 @@ bool grounded(const Particles& P, const std::vector<int>& neighbours, const Prof
   return P.body[i] == kTarget && !P.fixed[i] && neighbours[i] >= o.min_neighbours;  // else airborne
 }
 
-}  // namespace
+
+/// One column of the surface: the highest grounded target particle of an h-wide cell (3d) or
+/// radial bin (rz), below any gap wider than max_gap.
+struct SurfaceColumn {
+  double x = 0.0, y = 0.0;  ///< cell centre [m] (rz: the bin centre radius, y = 0)
+  double top = 0.0;         ///< surface height [m]
+};
 
 std::vector<SurfaceColumn> surfaceColumns(const Particles& P, const std::vector<int>& neighbours,
                                           const ProfileOptions& o) {
@@ -52,6 +58,8 @@ std::vector<SurfaceColumn> surfaceColumns(const Particles& P, const std::vector<
     }
   return out;
 }
+
+}  // namespace
 
 SurfaceProfile surfaceProfile(const Particles& P, const std::vector<int>& neighbours, const ProfileOptions& o) {
   SurfaceProfile prof;

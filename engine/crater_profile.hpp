@@ -30,15 +30,6 @@ struct ProfileOptions {
   bool rings = false;          ///< rz: particles are rings at r = x, one column per radial bin
 };
 
-/// One column of the surface: the highest grounded target particle of an h-wide cell (3d) or
-/// radial bin (rz), below any gap wider than max_gap.
-struct SurfaceColumn {
-  double x = 0.0, y = 0.0;  ///< cell centre [m] (rz: the bin centre radius, y = 0)
-  double top = 0.0;         ///< surface height [m]
-};
-std::vector<SurfaceColumn> surfaceColumns(const Particles& P, const std::vector<int>& neighbours,
-                                          const ProfileOptions& o);
-
 /// Plan view of the crater (3d): the cells of an h-wide horizontal grid whose surface lies more
 /// than h/2 below the pre-impact level, and their extents along x (downrange of an oblique
 /// impact) and y (crossrange). Mirror planes at x = 0 or y = 0 double the extent across them.
