@@ -8,6 +8,13 @@ PiGroups piGroups(double R, double rho_t, double m_p, double g, double r_p, doub
   return PiGroups{R * std::cbrt(rho_t / m_p), g * r_p / (v * v), rho_t / rho_p};
 }
 
+ScalingExponents scalingExponents(double a, double nu) {
+  ScalingExponents e;
+  e.mu = -2.0 * a / (1.0 + a);
+  e.b = (2.0 + e.mu - 6.0 * nu) / (3.0 * (2.0 + e.mu));
+  return e;
+}
+
 PiScalingFit fitPiScaling(const std::vector<double>& pi_2, const std::vector<double>& pi_R, double pi_4, double nu) {
   const PowerLawFit p = fitPowerLaw(pi_2, pi_R);
   PiScalingFit f;
@@ -15,10 +22,11 @@ PiScalingFit fitPiScaling(const std::vector<double>& pi_2, const std::vector<dou
   f.n = p.n;
   f.a = p.exponent;
   f.se_a = p.se_exponent;
-  f.mu = -2.0 * f.a / (1.0 + f.a);
+  const ScalingExponents e = scalingExponents(f.a, nu);
+  f.mu = e.mu;
   const double dmu_da = -2.0 / ((1.0 + f.a) * (1.0 + f.a));
   f.se_mu = std::abs(dmu_da) * f.se_a;
-  f.b = (2.0 + f.mu - 6.0 * nu) / (3.0 * (2.0 + f.mu));
+  f.b = e.b;
   const double db_dmu = (6.0 * nu) / (3.0 * (2.0 + f.mu) * (2.0 + f.mu));
   const double db_da = db_dmu * dmu_da;
   f.se_b = std::abs(db_da) * f.se_a;
@@ -33,8 +41,7 @@ PiScalingFit fitPiScaling(const std::vector<double>& pi_2, const std::vector<dou
 
 double C0AtExponent(const std::vector<double>& pi_2, const std::vector<double>& pi_R, double pi_4, double a,
                     double nu) {
-  const double mu = -2.0 * a / (1.0 + a);
-  const double b = (2.0 + mu - 6.0 * nu) / (3.0 * (2.0 + mu));
+  const double b = scalingExponents(a, nu).b;
   double log_sum = 0.0;
   for (size_t i = 0; i < pi_2.size(); ++i) log_sum += std::log(pi_R[i] / (std::pow(pi_2[i], a) * std::pow(pi_4, b)));
   return pi_2.empty() ? 0.0 : std::exp(log_sum / double(pi_2.size()));

@@ -14,6 +14,13 @@ struct PiGroups {
 PiGroups piGroups(double rim_radius, double rho_target, double projectile_mass, double g, double r_p, double v,
                   double rho_projectile);
 
+/// mu and b of the pi-scaling law from its exponent a (MODEL.md 7): mu = -2a/(1+a),
+/// b = (2 + mu - 6 nu) / (3 (2 + mu)).
+struct ScalingExponents {
+  double mu = 0.0, b = 0.0;
+};
+ScalingExponents scalingExponents(double a, double nu = 1.0 / 3.0);
+
 /// pi_R = C0 pi_2^a pi_4^b with a = -mu/(2+mu), b = (2 + mu - 6 nu)/(3(2+mu)), nu = 1/3: a is
 /// fitted over a velocity series of one material, then mu = -2a/(1+a), b, and C0 = K / pi_4^b
 /// with K the fitted prefactor. Errors are propagated from the fit (with its covariance).

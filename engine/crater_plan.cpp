@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "particles.hpp"
+#include "pi_scaling.hpp"
 #include "setup.hpp"
 
 namespace crater {
@@ -29,8 +30,9 @@ CraterPrediction predictCrater(const Scene& s) {
   p.a = tm.crater_scaling.a;
   p.C0 = tm.crater_scaling.C0;
   p.source = tm.crater_scaling.source;
-  p.mu = -2.0 * p.a / (1.0 + p.a);
-  p.b = p.mu / (3.0 * (2.0 + p.mu));  // (2 + mu - 6 nu) / (3 (2 + mu)) at nu = 1/3
+  const analysis::ScalingExponents e = analysis::scalingExponents(p.a);  // nu = 1/3
+  p.mu = e.mu;
+  p.b = e.b;
   p.rho_t = tm.referenceDensity();
   const double rho_p = pm.referenceDensity();
   p.m_p = rho_p * s.projectile.volume();
