@@ -13,6 +13,7 @@ struct EnergyBudget {
   double internal = 0.0;       ///< moving particles
   double gravitational = 0.0;  ///< moving particles, relative to z = 0
   double boundary_work = 0.0;  ///< internal energy taken up by the wall since the start
+  double projectile_kinetic = 0.0;  ///< the projectile's part of `kinetic` (what it has not yet given the target)
   double total() const { return kinetic + internal + gravitational + boundary_work; }
 };
 
@@ -24,7 +25,9 @@ inline EnergyBudget energyBudget(const Particles& P, double g, double t, double 
   for (size_t i = 0; i < P.size(); ++i) {
     const double m = P.mass[i];
     if (P.fixed[i]) { wall += m * P.u[i]; continue; }
-    e.kinetic += 0.5 * m * P.v[i].squaredNorm();
+    const double ke = 0.5 * m * P.v[i].squaredNorm();
+    e.kinetic += ke;
+    if (P.body[i] == kProjectile) e.projectile_kinetic += ke;
     e.internal += m * P.u[i];
     e.gravitational += m * g * P.x[i].z();
   }

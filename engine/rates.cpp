@@ -251,21 +251,40 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
             // r-z (Brookshaw; Garcia-Senz et al. 2009): with the mass per radian m_j r_j and the
             // planar density eta = rho r, (1/eta) div(r sigma) = sum_j m_j r_j (T_i + T_j) . grad W,
             // T = sigma / (rho^2 r). The (sigma_rr) / r and sigma_rz / r hoop terms are inside this
-            // sum; only -sigma_tt / (rho r) is left for the particle (below). The viscous term
-            // enters the same way, as Pi (1/r_i + 1/r_j) / 2, so that the pair forces between two
-            // rings are equal and opposite (a planar m_j Pi is not, for r_i != r_j).
+            // sum; only -sigma_tt / (rho r) is left for the particle (below).
+            //
+            // Viscosity. Pi is a pair pressure (Pi ~ q / rho^2) and, like p, isotropic: its hoop
+            // component q_tt = q_rr cancels the q_rr / r of div(r sigma), so in r it exerts only
+            // -grad q / rho, the planar sum m_j Pi d_r W (the area-weighted form of Petschek &
+            // Libersky 1993). In z it is the r-weighted m_j r_j Pi (1/r_i + 1/r_j) / 2 d_z W, whose
+            // pair forces between two rings are equal and opposite, so axial momentum is conserved
+            // to round-off (radial momentum is not a conserved quantity in r-z). Weighting the r
+            // part by r as well, as before, left a spurious inward force of order q / (2 rho r) on every
+            // compressed ring, largest next to the axis: it held the projectile back, and the rz
+            // crater at h = r_p was 32% smaller than the 3d quarter's (docs/validation.md).
             const double wr = std::max(std::abs(b.x), axis_r);
-            const double mr = mj * wr, Pw = 0.5 * Pi * (inv_ri + 1.0 / wr);
+            const double mr = mj * wr, Pz = 0.5 * Pi * (inv_ri + 1.0 / wr);
             gr += mr * gx;  // sum_j m_j r_j d_r W: the discrete grad(eta) of the hoop balance
-            ax += mr * ((t0 - Pw) * gx + t3 * gy + t4 * gz);
-            ay += mr * (t3 * gx + (t1 - Pw) * gy + t5 * gz);
-            az += mr * (t4 * gx + t5 * gy + (t2 - Pw) * gz);
+            ax += mr * (t0 * gx + t3 * gy + t4 * gz) - mj * Pi * gx;
+            ay += mr * (t3 * gx + t1 * gy + t5 * gz);  // gy = 0 in r-z: the theta row is the hoop term
+            az += mr * (t4 * gx + t5 * gy + (t2 - Pz) * gz);
           }
-          // Energy, pressure and viscosity part: the pairwise counterpart of the momentum sum
-          // (rz: m_j r_j (p_i / (rho_i^2 r_i) + p_j / (rho_j^2 r_j)) = m_j (w_j p_i / rho_i^2 +
-          // p_j / rho_j^2), and m_j r_j Pi (1/r_i + 1/r_j) / 2 = m_j Pi (1 + w_j) / 2).
-          const double Pe = rz ? 0.5 * (1.0 + wj) * Pi : Pi;
-          du -= 0.5 * mj * (wj * a.pr + b.pr + Pe) * vg;
+          if (!rz) {
+            // Energy, pressure and viscosity part (MODEL.md 1).
+            du -= 0.5 * mj * (a.pr + b.pr + Pi) * vg;
+          } else {
+            // Pressure part: the pairwise counterpart of the momentum sum, m_j r_j (p_i / (rho_i^2
+            // r_i) + p_j / (rho_j^2 r_j)) = m_j (w_j p_i / rho_i^2 + p_j / rho_j^2).
+            du -= 0.5 * mj * (wj * a.pr + b.pr) * vg;
+            // Viscous heating: half of minus the power of the pair's viscous forces above (planar in
+            // r, r-weighted in z) per unit ring mass of i, so that the semi-discrete budget closes.
+            // It includes the work of the viscous pressure on the hoop strain (the r_i v_r,i -
+            // r_j v_r,j), and reduces to the 3d m_j Pi (v_i - v_j) . grad W / 2 for r_i = r_j.
+            if (Pi != 0.0) {
+              const double ri = 1.0 / inv_ri, rj = std::max(std::abs(b.x), axis_r);
+              du += 0.5 * mj * Pi * inv_ri * (gx * (ri * a.vx - rj * b.vx) + 0.5 * (ri + rj) * gz * (a.vz - b.vz));
+            }
+          }
         }
       }
       neighbours_[i] = count;

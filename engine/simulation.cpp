@@ -331,10 +331,10 @@ nlohmann::json Simulation::run(const RunOptions& o) {
   writeFileAtomic((std::filesystem::path(o.out_dir) / "profile.csv").string(), prof.str());
   std::ostringstream en;
   en.precision(12);
-  en << "t_s,kinetic_J,internal_J,gravitational_J,boundary_work_J,total_J\n";
+  en << "t_s,kinetic_J,internal_J,gravitational_J,boundary_work_J,total_J,projectile_kinetic_J\n";
   for (const auto& e : energy_)
     en << e.t << ',' << e.kinetic << ',' << e.internal << ',' << e.gravitational << ',' << e.boundary_work << ','
-       << e.total() << '\n';
+       << e.total() << ',' << e.projectile_kinetic << '\n';
   writeFileAtomic((std::filesystem::path(o.out_dir) / "energy.csv").string(), en.str());
 
   size_t moving = 0, fixed = 0, proj = 0;

@@ -35,13 +35,16 @@ void expectQuickImpact(const std::string& scene) {
   std::ifstream e(out / "energy.csv");
   std::string line;
   std::getline(e, line);
-  EXPECT_EQ(line, "t_s,kinetic_J,internal_J,gravitational_J,boundary_work_J,total_J");
+  EXPECT_EQ(line, "t_s,kinetic_J,internal_J,gravitational_J,boundary_work_J,total_J,projectile_kinetic_J");
   int rows = 0;
   while (std::getline(e, line)) {
-    double v[6];
-    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", v, v + 1, v + 2, v + 3, v + 4, v + 5), 6);
+    double v[7];
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf", v, v + 1, v + 2, v + 3, v + 4, v + 5, v + 6), 7);
     for (double x : v) EXPECT_TRUE(std::isfinite(x));
     EXPECT_NEAR(v[1] + v[2] + v[3] + v[4], v[5], 1e-9 * std::abs(v[5]) + 1e-12);
+    // The projectile's kinetic energy is part of the kinetic total.
+    EXPECT_GE(v[6], 0.0);
+    EXPECT_LE(v[6], v[1] * (1.0 + 1e-12));
     ++rows;
   }
   EXPECT_GT(rows, 100);
