@@ -200,6 +200,7 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
       double M[6] = {0, 0, 0, 0, 0, 0};                   // sum V_j gradW (x) (x_j - x_i): xx yy zz xy xz yz
       double ax = 0, ay = 0, az = 0, du = 0, mu_max = 0, gr = 0;
       const double inv_ri = rz ? 1.0 / std::max(a.x, axis_r) : 1.0;
+      const double ri = 1.0 / inv_ri;  // r-z: the regularised radius of i (as the weights see it)
       int count = 0;
       {
         for (uint32_t q = list_start_[r]; q < list_start_[r + 1]; ++q) {
@@ -219,7 +220,8 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
           // up to 3 between the first two rings) was not conjugate to the force, and a smooth
           // shear mode of the axis rings grew by e every ~20 h / V_p whatever the time step
           // (measured on the P-wave column).
-          const double wj = rz ? std::max(std::abs(b.x), axis_r) * inv_ri : 1.0;
+          const double rj = rz ? std::max(std::abs(b.x), axis_r) : 1.0;  // r-z: regularised |r_j|
+          const double wj = rz ? rj * inv_ri : 1.0;
           const double Vj = b.V * wj;
           A[0][0] += Vj * dvx * gx; A[0][1] += Vj * dvx * gy; A[0][2] += Vj * dvx * gz;
           A[1][0] += Vj * dvy * gx; A[1][1] += Vj * dvy * gy; A[1][2] += Vj * dvy * gz;
@@ -262,8 +264,7 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
             // part by r as well, as before, left a spurious inward force of order q / (2 rho r) on every
             // compressed ring, largest next to the axis: it held the projectile back, and the rz
             // crater at h = r_p was 32% smaller than the 3d quarter's (docs/validation.md).
-            const double wr = std::max(std::abs(b.x), axis_r);
-            const double mr = mj * wr, Pz = 0.5 * Pi * (inv_ri + 1.0 / wr);
+            const double mr = mj * rj, Pz = 0.5 * Pi * (inv_ri + 1.0 / rj);
             gr += mr * gx;  // sum_j m_j r_j d_r W: the discrete grad(eta) of the hoop balance
             ax += mr * (t0 * gx + t3 * gy + t4 * gz) - mj * Pi * gx;
             ay += mr * (t3 * gx + t1 * gy + t5 * gz);  // gy = 0 in r-z: the theta row is the hoop term
@@ -280,10 +281,8 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
             // r, r-weighted in z) per unit ring mass of i, so that the semi-discrete budget closes.
             // It includes the work of the viscous pressure on the hoop strain (the r_i v_r,i -
             // r_j v_r,j), and reduces to the 3d m_j Pi (v_i - v_j) . grad W / 2 for r_i = r_j.
-            if (Pi != 0.0) {
-              const double ri = 1.0 / inv_ri, rj = std::max(std::abs(b.x), axis_r);
+            if (Pi != 0.0)
               du += 0.5 * mj * Pi * inv_ri * (gx * (ri * a.vx - rj * b.vx) + 0.5 * (ri + rj) * gz * (a.vz - b.vz));
-            }
           }
         }
       }
