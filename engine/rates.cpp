@@ -261,9 +261,9 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
             // Libersky 1993). In z it is the r-weighted m_j r_j Pi (1/r_i + 1/r_j) / 2 d_z W, whose
             // pair forces between two rings are equal and opposite, so axial momentum is conserved
             // to round-off (radial momentum is not a conserved quantity in r-z). Weighting the r
-            // part by r as well, as before, left a spurious inward force of order q / (2 rho r) on every
-            // compressed ring, largest next to the axis: it held the projectile back, and the rz
-            // crater at h = r_p was 32% smaller than the 3d quarter's (docs/validation.md).
+            // part by r as well, as before, left a spurious inward force of order q / (2 rho r)
+            // on every compressed ring, largest next to the axis: it held the projectile back, and
+            // the rz crater at h = r_p was 32% smaller than the 3d quarter's (docs/validation.md).
             const double mr = mj * rj, Pz = 0.5 * Pi * (inv_ri + 1.0 / rj);
             gr += mr * gx;  // sum_j m_j r_j d_r W: the discrete grad(eta) of the hoop balance
             ax += mr * (t0 * gx + t3 * gy + t4 * gz) - mj * Pi * gx;
