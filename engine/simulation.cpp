@@ -44,6 +44,7 @@ Simulation::Simulation(Scene scene)
       materials_(runMaterials(scene_)),
       cfg_(solverConfigFor(scene_, materials_[kTargetMaterial])),
       ev_(cfg_, materials_),
+      measure_ev_(cfg_, materials_),
       scene_key_(scene_.resolved().dump()) {
   diag_.configure(scene_, materials_[kTargetMaterial], ev_);
 }
@@ -109,6 +110,7 @@ void Simulation::strike() {
   t_ = 0.0;
   steps_ = 0;
   energy_.clear();
+  history_.clear();
   next_energy_ = 0.0;
   segment_ = 1;
   auto_ = AutoEnd{};
@@ -155,7 +157,7 @@ void Simulation::runUntil(double t_end, bool progress) {
   while (t_ < t_end * (1.0 - 1e-12) && !auto_.stopped) {
     step(t_end - t_);
     if (t_ >= next_energy_) recordEnergy();
-    if (scene_.run.auto_end && t_ >= auto_.next_check) autoEndCheck();
+    if (t_ >= auto_.next_check) craterCheck();
     if (every > 0 && steps_ % every == 0) {
       ev_.invalidate();  // the same rebuild in resumed and uninterrupted runs
       if (!checkpoint_file_.empty()) saveCheckpoint(checkpoint_file_);
@@ -169,14 +171,17 @@ void Simulation::runUntil(double t_end, bool progress) {
   }
 }
 
-void Simulation::autoEndCheck() {
+void Simulation::craterCheck() {
   auto_.next_check += scene_.run.end_time / 100.0;
   double ke = 0.0;  // serial sum in particle order
   for (size_t i = 0; i < P_.size(); ++i)
     if (P_.body[i] == kTarget && !P_.fixed[i]) ke += 0.5 * P_.mass[i] * P_.v[i].squaredNorm();
-  auto_.kinetic_fraction = impact_energy_ > 0 ? ke / impact_energy_ : 0.0;
-  const CraterMetrics c = crater();
+  const double kinetic_fraction = impact_energy_ > 0 ? ke / impact_energy_ : 0.0;
+  const CraterMetrics c = crater(scene_.run.auto_end ? ev_ : measure_ev_, nullptr);
   const double R = c.found ? c.rim_radius : 0.0, d = c.found ? c.depth : 0.0;
+  history_.push_back({t_, R, d, c.found ? c.rim_height : 0.0, c.found ? 1.0 : 0.0, kinetic_fraction});
+  if (!scene_.run.auto_end) return;
+  auto_.kinetic_fraction = kinetic_fraction;
   // Against the values at the start of the current window, so that slow growth accumulates.
   const bool same = auto_.last_R >= 0.0 && std::abs(R - auto_.last_R) <= 0.5 * scene_.h &&
                     std::abs(d - auto_.last_d) <= 0.5 * scene_.h;
@@ -207,6 +212,7 @@ void Simulation::saveCheckpoint(const std::string& file) const {
   w.put(watch_);
   w.put(auto_);
   w.put(energy_);
+  w.put(history_);
   w.put(initial_profile_.bin); w.put(initial_profile_.r); w.put(initial_profile_.z);
   w.put(P_.x); w.put(P_.v); w.put(P_.rho); w.put(P_.u); w.put(P_.S); w.put(P_.mass);
   w.put(P_.material); w.put(P_.fixed); w.put(P_.body); w.put(P_.id);
@@ -231,6 +237,7 @@ bool Simulation::loadCheckpoint(const std::string& file) {
   r.get(watch_);
   r.get(auto_);
   r.get(energy_);
+  r.get(history_);
   r.get(initial_profile_.bin); r.get(initial_profile_.r); r.get(initial_profile_.z);
   Particles P;
   r.get(P.x); r.get(P.v); r.get(P.rho); r.get(P.u); r.get(P.S); r.get(P.mass);
@@ -268,10 +275,10 @@ ProfileOptions Simulation::profileOptions() const {
   return o;
 }
 
-CraterMetrics Simulation::crater(SurfaceProfile* final_profile) {
+CraterMetrics Simulation::crater(RateEvaluator& ev, SurfaceProfile* final_profile) {
   Rates r;
-  ev_.evaluate(P_, r);
-  SurfaceProfile fin = surfaceProfile(P_, ev_.neighbourCounts(), profileOptions());
+  ev.evaluate(P_, r);
+  SurfaceProfile fin = surfaceProfile(P_, ev.neighbourCounts(), profileOptions());
   CraterMetrics m = measureCrater(initial_profile_, fin);
   if (final_profile) *final_profile = fin;
   return m;
@@ -336,6 +343,16 @@ nlohmann::json Simulation::run(const RunOptions& o) {
     en << e.t << ',' << e.kinetic << ',' << e.internal << ',' << e.gravitational << ',' << e.boundary_work << ','
        << e.total() << ',' << e.projectile_kinetic << '\n';
   writeFileAtomic((std::filesystem::path(o.out_dir) / "energy.csv").string(), en.str());
+
+  // The crater as it formed: R_rim, d_c and the target's kinetic energy every end_time / 100
+  // (the automatic end's data), to see when and how it stopped growing.
+  std::ostringstream hist;
+  hist << "t_s,rim_radius_m,depth_m,rim_height_m,rim_found,target_kinetic_fraction\n";
+  hist.precision(9);
+  for (const auto& c : history_)
+    hist << c.t << ',' << c.rim_radius << ',' << c.depth << ',' << c.rim_height << ',' << int(c.rim_found) << ','
+         << c.kinetic_fraction << '\n';
+  writeFileAtomic((out / "crater_history.csv").string(), hist.str());
 
   size_t moving = 0, fixed = 0, proj = 0;
   for (size_t i = 0; i < P_.size(); ++i) {

@@ -23,6 +23,15 @@ struct RunOptions {
   bool resume = false;
 };
 
+/// One check of the forming crater, every end_time / 100 (crater_history.csv): what the automatic
+/// end decides on, recorded whether or not it is enabled.
+struct CraterSample {
+  double t = 0.0;
+  double rim_radius = 0.0, depth = 0.0, rim_height = 0.0;  ///< [m]; 0 while no rim is found
+  double rim_found = 0.0;                                  ///< 1 or 0 (a double: no padding in checkpoints)
+  double kinetic_fraction = 0.0;  ///< target kinetic energy / impact energy
+};
+
 /// Extremes over the run, for stability checks.
 struct RunWatch {
   double max_speed_target = 0.0;  ///< over moving target particles [m/s]
@@ -61,7 +70,7 @@ class Simulation {
   nlohmann::json run(const RunOptions& o);
 
   /// Crater of the current state.
-  CraterMetrics crater(SurfaceProfile* final_profile = nullptr);
+  CraterMetrics crater(SurfaceProfile* final_profile = nullptr) { return crater(ev_, final_profile); }
 
   const Scene& scene() const { return scene_; }
   Particles& particles() { return P_; }
@@ -69,6 +78,7 @@ class Simulation {
   const RunWatch& watch() const { return watch_; }
   const ImpactDiagnostics& diagnostics() const { return diag_; }
   const std::vector<EnergyBudget>& energyLog() const { return energy_; }
+  const std::vector<CraterSample>& craterHistory() const { return history_; }
   double time() const { return t_; }
   long steps() const { return steps_; }
   double settleTime() const { return settle_time_; }
@@ -83,6 +93,11 @@ class Simulation {
   std::vector<Material> materials_;
   SolverConfig cfg_;
   RateEvaluator ev_;
+  /// Neighbour counts for the crater checks of a run without the automatic end. The checks of
+  /// an auto-end run use ev_ (as they always have: its results are reproduced bit for bit); a
+  /// run without it must not have its neighbour lists rebuilt at other moments by a
+  /// measurement, which would change its round-off and so its chaotic ejecta.
+  RateEvaluator measure_ev_;
   Integrator integ_;
   Particles P_;
   double t_ = 0.0;
@@ -93,6 +108,7 @@ class Simulation {
   RunWatch watch_;
   ImpactDiagnostics diag_;
   std::vector<EnergyBudget> energy_;
+  std::vector<CraterSample> history_;
   double next_energy_ = 0.0;   ///< time of the next energy record
   /// Automatic end (run.auto_end): every end_time / 100 the rim radius, the crater depth and the
   /// target's kinetic energy are checked; the run stops once R_rim and d_c have each stayed
@@ -107,7 +123,9 @@ class Simulation {
   } auto_;
   static constexpr double kKineticFraction = 0.05;
   static constexpr int kStableChecks = 10;
-  void autoEndCheck();
+  /// The check of every end_time / 100: records a CraterSample and, with run.auto_end, decides
+  /// whether the crater stopped growing.
+  void craterCheck();
   int segment_ = 1;            ///< snapshot segment being run (1..snapshots, or 1)
   double wall_before_ = 0.0;   ///< wall time of earlier attempts (resumed runs) [s]
   double settle_wall_ = 0.0;   ///< wall time of the settling [s]
@@ -118,6 +136,8 @@ class Simulation {
   double energyInterval() const;
   SurfaceProfile initial_profile_;
   ProfileOptions profileOptions() const;
+  /// Crater of the current state, with neighbour counts from `ev`.
+  CraterMetrics crater(RateEvaluator& ev, SurfaceProfile* final_profile);
   void recordEnergy();
 };
 

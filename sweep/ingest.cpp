@@ -64,6 +64,7 @@ void ingestPoint(db::StudyStore& store, const std::string& point_id, const std::
   std::vector<db::SeriesData> series = readCsvSeries(point_dir + "/energy.csv", "energy");
   for (auto& s : readCsvSeries(point_dir + "/profile.csv", "profile")) series.push_back(std::move(s));
   for (auto& s : readCsvSeries(point_dir + "/probes.csv", "probe")) series.push_back(std::move(s));
+  for (auto& s : readCsvSeries(point_dir + "/crater_history.csv", "crater_history")) series.push_back(std::move(s));
   const double wall = r.contains("run") ? r["run"].value("wall_s", 0.0) : 0.0;
   const std::string version = r.contains("engine") ? r["engine"].value("version", "") : "";
   const std::string commit = r.contains("engine") ? r["engine"].value("commit", "") : "";

@@ -3,10 +3,12 @@
 // closes its energy budget within 2%; the outputs carry the documented fields and diagnostics.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 namespace {
 void expectQuickImpact(const std::string& scene) {
@@ -49,6 +51,27 @@ void expectQuickImpact(const std::string& scene) {
   }
   EXPECT_GT(rows, 100);
   EXPECT_TRUE(std::filesystem::exists(out / "profile.csv"));
+
+  // crater_history.csv: a check every end_time / 100 (here without the automatic end), in time
+  // order; the last, at the end time, is the crater of result.json.
+  std::ifstream hc(out / "crater_history.csv");
+  std::getline(hc, line);
+  EXPECT_EQ(line, "t_s,rim_radius_m,depth_m,rim_height_m,rim_found,target_kinetic_fraction");
+  std::vector<std::array<double, 6>> hist;
+  while (std::getline(hc, line)) {
+    std::array<double, 6> v{};
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5]), 6);
+    EXPECT_GE(v[5], 0.0);
+    EXPECT_LT(v[5], 1.0);  // the target never holds more than the impact energy as motion
+    if (!hist.empty()) {
+      EXPECT_NEAR(v[0] - hist.back()[0], 0.005 / 100, 0.2 * 0.005 / 100);
+    }
+    hist.push_back(v);
+  }
+  ASSERT_GE(hist.size(), 99u);
+  EXPECT_NEAR(hist.back()[0], 0.005, 1e-12);
+  EXPECT_NEAR(hist.back()[1], R, 1e-9);
+  EXPECT_NEAR(hist.back()[2], r["crater"]["depth_m"].get<double>(), 1e-9);
 
   // Diagnostics (MODEL.md 6). The probes at 5 cm: the first motion is upward at 0.5 cm depth and
   // downward at 2.5 cm, as the reference study describes; the 7 and 9 cm probes lie outside
@@ -107,5 +130,21 @@ TEST(AutoEnd, StopsWhenNothingChangesAndSaysWhy) {
   EXPECT_EQ(r["run"]["stop_reason"].get<std::string>(), "crater_stopped_growing");
   EXPECT_NEAR(r["run"]["t_end_s"].get<double>(), 11 * 0.0005, 0.0006);  // 11 checks of end_time / 100
   EXPECT_GE(r["run"]["auto_end"]["stable_checks"].get<int>(), 10);
+  // Its history holds every check up to the stop, none with a rim higher than the settling's
+  // round-off (the "rim" of a flat target is its highest bump, nanometres).
+  std::ifstream hc(dir / "out" / "crater_history.csv");
+  std::string line;
+  std::getline(hc, line);
+  int rows = 0, rims = 0;
+  double t_last = 0.0;
+  for (; std::getline(hc, line); ++rows) {
+    double t, R, d, H, found, ke;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &t, &R, &d, &H, &found, &ke), 6);
+    rims += found > 0.5 && H > 1e-6;
+    t_last = t;
+  }
+  EXPECT_EQ(rows, int(std::lround(r["run"]["t_end_s"].get<double>() / 0.0005)));
+  EXPECT_NEAR(t_last, r["run"]["t_end_s"].get<double>(), 1e-8 * t_last);  // 9 digits in the CSV
+  EXPECT_EQ(rims, 0);
   std::filesystem::remove_all(dir);
 }
