@@ -44,7 +44,6 @@ Simulation::Simulation(Scene scene)
       materials_(runMaterials(scene_)),
       cfg_(solverConfigFor(scene_, materials_[kTargetMaterial])),
       ev_(cfg_, materials_),
-      measure_ev_(cfg_, materials_),
       scene_key_(scene_.resolved().dump()) {
   diag_.configure(scene_, materials_[kTargetMaterial], ev_);
 }
@@ -177,7 +176,16 @@ void Simulation::craterCheck() {
   for (size_t i = 0; i < P_.size(); ++i)
     if (P_.body[i] == kTarget && !P_.fixed[i]) ke += 0.5 * P_.mass[i] * P_.v[i].squaredNorm();
   const double kinetic_fraction = impact_energy_ > 0 ? ke / impact_energy_ : 0.0;
-  const CraterMetrics c = crater(scene_.run.auto_end ? ev_ : measure_ev_, nullptr);
+  // The checks of an auto-end run measure with ev_, as they always have (so its results are
+  // reproduced bit for bit). A run without it gets a throw-away evaluator: rebuilding ev_'s
+  // neighbour lists at other moments would change its round-off, and so its chaotic ejecta.
+  CraterMetrics c;
+  if (scene_.run.auto_end) {
+    c = crater(ev_, nullptr);
+  } else {
+    RateEvaluator measure(cfg_, materials_);
+    c = crater(measure, nullptr);
+  }
   const double R = c.found ? c.rim_radius : 0.0, d = c.found ? c.depth : 0.0;
   history_.push_back({t_, R, d, c.found ? c.rim_height : 0.0, c.found ? 1.0 : 0.0, kinetic_fraction});
   if (!scene_.run.auto_end) return;

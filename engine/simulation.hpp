@@ -93,11 +93,6 @@ class Simulation {
   std::vector<Material> materials_;
   SolverConfig cfg_;
   RateEvaluator ev_;
-  /// Neighbour counts for the crater checks of a run without the automatic end. The checks of
-  /// an auto-end run use ev_ (as they always have: its results are reproduced bit for bit); a
-  /// run without it must not have its neighbour lists rebuilt at other moments by a
-  /// measurement, which would change its round-off and so its chaotic ejecta.
-  RateEvaluator measure_ev_;
   Integrator integ_;
   Particles P_;
   double t_ = 0.0;
