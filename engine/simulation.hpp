@@ -78,7 +78,6 @@ class Simulation {
   const RunWatch& watch() const { return watch_; }
   const ImpactDiagnostics& diagnostics() const { return diag_; }
   const std::vector<EnergyBudget>& energyLog() const { return energy_; }
-  const std::vector<CraterSample>& craterHistory() const { return history_; }
   double time() const { return t_; }
   long steps() const { return steps_; }
   double settleTime() const { return settle_time_; }
