@@ -6,7 +6,7 @@
 # the automatic end's rule would stop each run and the mean R_rim in time windows.
 # Recorded in docs/validation.md (rz section).
 # Usage: bench/rim_history.sh [h] [rz runs] [3d runs] [work folder]
-#        (default 0.005 24 3; at h = 0.005 an rz run takes ~1 min, a 3d quarter run ~30 min, on
+#        (default 0.005 24 3; at h = 0.005 an rz run takes ~40 s, a 3d quarter run ~15 min, on
 #        one core; two run at a time; an existing run folder is kept, so a stopped script resumes)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
