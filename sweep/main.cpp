@@ -63,10 +63,10 @@ int main(int argc, char** argv) {
   auto* expand = app.add_subcommand("expand", "list the study's distinct points without running anything");
   common(expand);
   std::string table = "runs", figure, out, figures, axis;
-  auto* report = app.add_subcommand("report", "a table of the study (runs, scaling, convergence, porosity-poisson)");
+  auto* report = app.add_subcommand("report", "a table of the study (runs, scaling, convergence, porosity-poisson, ensemble)");
   common(report);
-  report->add_option("--table", table, "runs, scaling, convergence or porosity-poisson")
-      ->check(CLI::IsMember({"runs", "scaling", "convergence", "porosity-poisson"}));
+  report->add_option("--table", table, "runs, scaling, convergence, porosity-poisson or ensemble (replicates pooled)")
+      ->check(CLI::IsMember({"runs", "scaling", "convergence", "porosity-poisson", "ensemble"}));
   report->add_option("--format", format, "md, csv, tex or table")->check(CLI::IsMember({"md", "csv", "tex", "table", "json"}));
   report->add_option("--figures", figures, "also write every figure as PNG into this folder");
   report->add_option("--axis", axis, "convergence: the swept field (default: resolution.h or target.radius)");

@@ -212,7 +212,8 @@ int showResults(const std::string& file, const ViewOptions& o) {
   db::StudyStore store(*s.db);
   Table t;
   t.header = {"point"};
-  const auto axes = s.spec.axisFields();
+  auto axes = s.spec.axisFields();
+  if (s.spec.hasReplicates()) axes.push_back("replicate");  // a coordinate, not a scene field
   for (const auto& a : axes) t.header.push_back(a);
   const std::vector<std::pair<std::string, std::string>> metrics = {
       {"R_rim_m", "crater.rim_radius_m"},       {"d_c_m", "crater.depth_m"},
@@ -224,7 +225,8 @@ int showResults(const std::string& file, const ViewOptions& o) {
   for (const auto& p : store.points(s.study)) {
     std::vector<std::string> row{p.id};
     const json c = json::parse(p.coords_json), scene = json::parse(p.scene_json);
-    for (const auto& a : axes) row.push_back(valueText(c.contains(a) ? c[a] : valueAt(scene, a)));
+    for (const auto& a : axes)
+      row.push_back(c.contains(a) ? valueText(c[a]) : a == "replicate" ? "" : valueText(valueAt(scene, a)));
     row.push_back(p.status);
     for (const auto& m : metrics) {
       q.bind(1, p.id).bind(2, m.second);

@@ -1,5 +1,6 @@
 #include "study.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -102,6 +103,12 @@ std::vector<std::string> StudySpec::axisFields() const {
   return f;
 }
 
+bool StudySpec::hasReplicates() const {
+  for (const auto& b : blocks)
+    if ((b.has_replicates ? b.replicates : replicates).count > 1) return true;
+  return false;
+}
+
 std::string StudySpec::variant() const {
   if (overrides.empty()) return "";
   json o = json::object();
@@ -116,7 +123,8 @@ std::string StudySpec::variant() const {
 namespace {
 
 const std::vector<std::string> kStudyKeys = {"name", "description", "base", "set", "blocks",
-                                             "grid", "zip", "max_attempts"};
+                                             "grid", "zip", "replicates", "max_attempts"};
+constexpr long kMaxReplicates = 10000;
 
 /// A member's path under `where`: "FILE: blocks[0]" + "grid" -> "FILE: blocks[0].grid"; at the
 /// top ("FILE: ") no dot is added.
@@ -167,12 +175,49 @@ std::vector<Axis> readAxes(const json& j, const std::string& where) {
   return axes;
 }
 
+/// `"replicates": N` or `{"count": N, "field": "a.b", "step": s}` (field and step optional).
+Replicates readReplicates(const json& j, const std::string& where) {
+  Replicates r;
+  const std::string range = "an integer in [1, " + std::to_string(kMaxReplicates) + "]";
+  auto count = [&](const json& c, const std::string& at) {
+    if (!c.is_number_integer() || c.get<long>() < 1 || c.get<long>() > kMaxReplicates)
+      throw SceneError(at + ": expected " + range + " (runs of each point)");
+    return c.get<int>();
+  };
+  if (j.is_number()) {
+    r.count = count(j, where);
+    return r;
+  }
+  if (!j.is_object()) throw SceneError(where + ": expected " + range + " or an object with count, field, step");
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (it.key() != "count" && it.key() != "field" && it.key() != "step")
+      throw SceneError(sub(where, it.key()) + ": unknown field (expected count, field, step)");
+  if (!j.contains("count")) throw SceneError(sub(where, "count") + ": required, " + range);
+  r.count = count(j["count"], sub(where, "count"));
+  if (j.contains("field")) {
+    if (!j["field"].is_string()) throw SceneError(sub(where, "field") + ": expected a scene field path (e.g. projectile.speed)");
+    r.field = j["field"].get<std::string>();
+    checkFieldPath(sub(where, "field"), r.field);
+  }
+  if (j.contains("step")) {
+    const json& st = j["step"];
+    if (!st.is_number() || !std::isfinite(st.get<double>()) || st.get<double>() == 0.0)
+      throw SceneError(sub(where, "step") + ": expected a finite non-zero number (member k adds k x step to the field)");
+    r.step = st.get<double>();
+  }
+  return r;
+}
+
 Block readBlock(const json& j, const std::string& where) {
-  if (!j.is_object()) throw SceneError(where + ": expected an object with grid, zip and/or set");
+  if (!j.is_object()) throw SceneError(where + ": expected an object with grid, zip, set and/or replicates");
   Block b;
   for (auto it = j.begin(); it != j.end(); ++it)
-    if (it.key() != "grid" && it.key() != "zip" && it.key() != "set")
-      throw SceneError(sub(where, it.key()) + ": unknown field (expected grid, zip, set)");
+    if (it.key() != "grid" && it.key() != "zip" && it.key() != "set" && it.key() != "replicates")
+      throw SceneError(sub(where, it.key()) + ": unknown field (expected grid, zip, set, replicates)");
+  if (j.contains("replicates")) {
+    b.has_replicates = true;
+    b.replicates = readReplicates(j["replicates"], sub(where, "replicates"));
+  }
   if (j.contains("grid")) b.grid = readAxes(j["grid"], sub(where, "grid"));
   if (j.contains("zip")) b.zip = readAxes(j["zip"], sub(where, "zip"));
   if (j.contains("set")) b.set = readSetObject(j["set"], sub(where, "set"));
@@ -222,6 +267,7 @@ StudySpec loadStudy(const std::string& file, const std::vector<std::string>& ove
       throw SceneError(file + ": max_attempts: expected an integer in [1, 100]");
     s.max_attempts = m.get<int>();
   }
+  if (j.contains("replicates")) s.replicates = readReplicates(j["replicates"], file + ": replicates");
 
   if (!j.contains("base")) throw SceneError(file + ": base: required (a scene object or a scene file path)");
   if (j["base"].is_string()) {
@@ -288,23 +334,51 @@ std::vector<StudyPoint> expandStudy(const StudySpec& s) {
           coords[a.field] = a.values[zi];
         }
         for (const auto& o : s.overrides) applyOverride(scene, o);
-        Scene parsed;
-        try {
-          parsed = parseScene(scene);
-        } catch (const SceneError& e) {
-          std::string at;
-          for (auto it = coords.begin(); it != coords.end(); ++it)
-            at += (at.empty() ? " at " : ", ") + it.key() + " = " + it.value().dump();
-          throw SceneError(where + at + ": " + e.what());
+        std::string at;
+        for (auto it = coords.begin(); it != coords.end(); ++it)
+          at += (at.empty() ? " at " : ", ") + it.key() + " = " + it.value().dump();
+        auto parsed = [&](const json& sc) {
+          try {
+            return parseScene(sc).resolved();
+          } catch (const SceneError& e) {
+            throw SceneError(where + at + ": " + e.what());
+          }
+        };
+        const json resolved = parsed(scene);
+        const Replicates& rep = b.has_replicates ? b.replicates : s.replicates;
+        const std::string rep_where = s.file + ": " + (b.has_replicates ? "blocks[" + std::to_string(bi) + "]." : "") + "replicates";
+        json base_value;
+        if (rep.count > 1) {
+          base_value = valueAt(resolved, rep.field);
+          if (!base_value.is_number())
+            throw SceneError(rep_where + ".field: " + rep.field + " is not a number in the scene" + at +
+                             " (replicates perturb a numeric field, e.g. projectile.speed)");
         }
-        StudyPoint p;
-        p.scene = parsed.resolved();
-        p.id = pointId(p.scene);
-        p.coords = coords;
-        p.block = int(bi);
-        if (index.count(p.id)) continue;  // shared by two blocks (or collapsed by --set): runs once
-        index[p.id] = out.size();
-        out.push_back(std::move(p));
+        std::set<std::string> member_ids;
+        const std::string first_id = pointId(resolved);
+        for (int k = 0; k < rep.count; ++k) {
+          StudyPoint p;
+          if (k == 0) {
+            p.scene = resolved;  // member 0 is the point itself: same scene, same id
+          } else {
+            json member = scene;
+            setFieldByPath(member, rep.field, json(base_value.get<double>() + double(k) * rep.step), rep_where);
+            p.scene = parsed(member);
+          }
+          p.id = pointId(p.scene);
+          p.coords = coords;
+          if (rep.count > 1) {
+            p.coords["replicate"] = k;
+            p.coords["replicate_of"] = first_id;  // the ensemble it belongs to (its member 0)
+          }
+          if (!member_ids.insert(p.id).second)
+            throw SceneError(rep_where + ".step: " + json(rep.step).dump() + " does not change " + rep.field + " = " +
+                             base_value.dump() + at + " (below its precision; give a larger step)");
+          p.block = int(bi);
+          if (index.count(p.id)) continue;  // shared by two blocks (or collapsed by --set): runs once
+          index[p.id] = out.size();
+          out.push_back(std::move(p));
+        }
       }
     }
   }

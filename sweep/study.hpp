@@ -13,8 +13,16 @@
 ///       "zip":  { "projectile.speed": [100, 200], "run.end_time": [0.3, 0.2] },  // lock-step
 ///       "set":  { "target.poisson": 0.25 } }                 // fields fixed in this block
 ///   ],
+///   "replicates": 8 | { "count": 8, "field": "projectile.speed", "step": 1e-12 },
+///                                            // optional, also per block: each point N times
 ///   "max_attempts": 3                        // failed attempts before a point is left failed
 /// }
+///
+/// Replicates: member k of a point has `field` raised by k x `step` (k = 0 .. count-1), so it
+/// follows another, equally valid round-off history of the same scene. Member 0 is the point
+/// itself (same id, so adding replicates to a study that has run keeps its results). A coarse
+/// rim scatters by ~10% from run to run (docs/validation.md); `sweep report --table ensemble`
+/// gives each point's members' mean, spread and standard error.
 #include <string>
 #include <vector>
 #include <nlohmann/json.hpp>
@@ -26,9 +34,18 @@ struct Axis {
   std::vector<nlohmann::json> values;
 };
 
+/// Perturbed copies of each point (see the file comment).
+struct Replicates {
+  int count = 1;
+  std::string field = "projectile.speed";
+  double step = 1e-12;  ///< the default: about 70 ulps of a 100 m/s speed
+};
+
 struct Block {
   std::vector<Axis> grid, zip;
   nlohmann::json set = nlohmann::json::object();
+  bool has_replicates = false;  ///< the block's own replicates replace the study's
+  Replicates replicates;
 };
 
 struct StudySpec {
@@ -39,10 +56,13 @@ struct StudySpec {
   std::vector<std::string> overrides;  ///< command-line --set, in order
   std::vector<Block> blocks;
   int max_attempts = 3;
+  Replicates replicates;             ///< the study's; a block may give its own
   nlohmann::json source;             ///< the file's JSON
 
   /// The swept fields of all blocks, in order of first appearance.
   std::vector<std::string> axisFields() const;
+  /// True when some block runs its points more than once.
+  bool hasReplicates() const;
   /// Canonical text of the command-line overrides ("" when none): with the name, the study's key.
   std::string variant() const;
 };
@@ -50,7 +70,8 @@ struct StudySpec {
 struct StudyPoint {
   std::string id;                    ///< 16 hex digits: FNV-1a 64 of the canonical scene text
   nlohmann::json scene;              ///< canonical scene (Scene::resolved())
-  nlohmann::json coords = nlohmann::json::object();  ///< swept field -> value for this point
+  nlohmann::json coords = nlohmann::json::object();  ///< swept field -> value; with replicates also
+                                                     ///< "replicate": k and "replicate_of": member 0's id
   int block = 0;
 };
 

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -163,6 +164,52 @@ std::map<std::string, MaterialSeries> piSeries(const std::vector<PointData>& pts
   return out;
 }
 
+/// Mean, sample standard deviation, standard error of the mean, range (NaN where undefined).
+struct Spread {
+  double mean = NAN, sd = NAN, se = NAN, min = NAN, max = NAN;
+};
+
+Spread spread(const std::vector<double>& v) {
+  Spread s;
+  if (v.empty()) return s;
+  double sum = 0.0;
+  for (double x : v) sum += x;  // in the study's order: the same table every time
+  s.mean = sum / double(v.size());
+  s.min = *std::min_element(v.begin(), v.end());
+  s.max = *std::max_element(v.begin(), v.end());
+  if (v.size() < 2) return s;
+  double ss = 0.0;
+  for (double x : v) ss += (x - s.mean) * (x - s.mean);
+  s.sd = std::sqrt(ss / double(v.size() - 1));
+  s.se = s.sd / std::sqrt(double(v.size()));
+  return s;
+}
+
+/// A point and its replicate members: the runs whose coordinates differ only in "replicate".
+struct EnsembleGroup {
+  std::string label;  ///< "field=value, ..." without the replicate ("base" for a single point)
+  std::vector<const PointData*> members;
+};
+
+std::vector<EnsembleGroup> ensembleGroups(const std::vector<PointData>& pts) {
+  std::vector<EnsembleGroup> out;
+  std::map<std::string, size_t> at;
+  for (const auto& p : pts) {
+    const std::string key = p.coords.value("replicate_of", p.id);
+    if (!at.count(key)) {
+      at[key] = out.size();
+      EnsembleGroup g;
+      for (const auto& [k, v] : p.coords.items())
+        if (k != "replicate" && k != "replicate_of")
+          g.label += (g.label.empty() ? "" : ", ") + k + "=" + (v.is_string() ? v.get<std::string>() : v.dump());
+      if (g.label.empty()) g.label = runLabel(p);  // the point's fields are all in its block's set
+      out.push_back(std::move(g));
+    }
+    out[at[key]].members.push_back(&p);
+  }
+  return out;
+}
+
 std::string convergenceAxis(const std::vector<PointData>& pts, const std::string& axis) {
   if (!axis.empty()) return axis;
   std::set<double> h, r;
@@ -248,8 +295,32 @@ Table reportTable(const std::string& table, const std::vector<PointData>& pts, c
       t.rows.push_back({materialOf(p), fmt(p.scene["target"]["porosity"].get<double>()),
                         fmt(p.scene["target"]["poisson"].get<double>()), fmt(100 * p.metric("crater.rim_radius_m"), "%.3f"),
                         fmt(100 * p.metric("crater.depth_m"), "%.3f")});
+  } else if (table == "ensemble") {
+    // One row per point of the study, its replicate members pooled (study.hpp: "replicates").
+    t.header = {"point", "geometry", "members", "rim_found", "R_rim_mean_cm", "R_rim_sd_cm", "R_rim_se_cm",
+                "R_rim_min_cm", "R_rim_max_cm", "d_c_mean_cm", "d_c_se_cm", "t_end_mean_ms", "energy_error_max",
+                "wall_s_mean"};
+    for (const auto& g : ensembleGroups(pts)) {
+      std::vector<double> R, d, te, wall;
+      double err = 0.0;
+      int found = 0;
+      for (const PointData* p : g.members) {
+        const double r = p->metric("crater.rim_radius_m");
+        if (std::isfinite(r)) R.push_back(100 * r);
+        if (std::isfinite(p->metric("crater.depth_m"))) d.push_back(100 * p->metric("crater.depth_m"));
+        found += p->metric("crater.rim_found", 0) != 0 ? 1 : 0;
+        te.push_back(1e3 * p->metric("run.t_end_s"));
+        wall.push_back(p->metric("run.wall_s"));
+        err = std::max(err, std::abs(p->metric("run.energy_error", 0.0)));
+      }
+      const Spread sR = spread(R), sd = spread(d), st = spread(te), sw = spread(wall);
+      t.rows.push_back({g.label, geometryOf(*g.members.front()), std::to_string(g.members.size()), std::to_string(found),
+                        fmt(sR.mean, "%.3f"), fmt(sR.sd, "%.3f"), fmt(sR.se, "%.3f"), fmt(sR.min, "%.3f"),
+                        fmt(sR.max, "%.3f"), fmt(sd.mean, "%.3f"), fmt(sd.se, "%.3f"), fmt(st.mean, "%.1f"),
+                        fmt(err, "%.3g"), fmt(sw.mean, "%.1f")});
+    }
   } else {
-    throw SceneError("--table " + table + ": expected runs, scaling, convergence or porosity-poisson");
+    throw SceneError("--table " + table + ": expected runs, scaling, convergence, porosity-poisson or ensemble");
   }
   return t;
 }
@@ -317,7 +388,8 @@ json figureData(const std::string& figure, const std::vector<PointData>& pts, co
     json runs = json::array();
     for (const auto& p : pts) {
       std::string label;  // the point's grid coordinates, "field=value, ..."
-      for (const auto& [k, v] : p.coords.items()) label += (label.empty() ? "" : ", ") + k + "=" + v.dump();
+      for (const auto& [k, v] : p.coords.items())
+        if (k != "replicate_of") label += (label.empty() ? "" : ", ") + k + "=" + v.dump();
       runs.push_back({{"label", label}, {"csv", p.dir + "/profile.csv"}, {"R_rim_m", p.metric("crater.rim_radius_m")}});
     }
     d["runs"] = runs;

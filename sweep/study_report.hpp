@@ -23,7 +23,7 @@ struct PointData {
 /// Finished points of a study (status done), in expansion order.
 std::vector<PointData> loadPoints(const std::string& study_file, const ViewOptions& o);
 
-/// runs | scaling | convergence | porosity-poisson
+/// runs | scaling | convergence | porosity-poisson | ensemble (replicates pooled: mean, sd, se)
 Table reportTable(const std::string& table, const std::vector<PointData>& pts, const std::string& axis = "");
 /// The numbers behind a figure (scaling, attenuation, seismic, sound-speed, profile, tradeoff),
 /// as JSON for the plotting script.

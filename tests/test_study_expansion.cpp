@@ -11,6 +11,7 @@
 using namespace crater;
 using namespace crater::sweep;
 using namespace crater::testutil;
+using nlohmann::json;
 
 namespace {
 
@@ -86,4 +87,50 @@ TEST(StudyExpansion, StrictJsonRefusesDuplicateKeys) {
     EXPECT_NE(std::string(e.what()).find("a.b"), std::string::npos) << e.what();
   }
   EXPECT_NO_THROW(parseStrictJson(R"({"a": {"b": 1}, "c": {"b": 2}, "d": [{"b": 1}, {"b": 2}]})", "x"));
+}
+
+TEST(StudyExpansion, ReplicatesPerturbTheFieldAndKeepMemberZeroAsThePoint) {
+  const fs::path d = scratchDir("replicates");
+  const std::string base = R"({ "name": "g", "base": )" + smallImpactScene().dump() + R"(, "grid": { "projectile.speed": [100, 200] })";
+  const auto plain = expandStudy(load(d, base + " }"));
+  const auto reps = expandStudy(load(d, base + R"(, "replicates": 3 })"));
+  ASSERT_EQ(plain.size(), 2u);
+  ASSERT_EQ(reps.size(), 6u);
+  for (size_t g = 0; g < 2; ++g) {
+    const double v = plain[g].scene["projectile"]["speed"].get<double>();
+    for (int k = 0; k < 3; ++k) {
+      const StudyPoint& p = reps[3 * g + size_t(k)];
+      EXPECT_EQ(p.coords["replicate"].get<int>(), k);
+      EXPECT_EQ(p.coords["replicate_of"].get<std::string>(), plain[g].id);  // member 0's id
+      EXPECT_EQ(p.coords["projectile.speed"], plain[g].coords["projectile.speed"]);
+      // k x 1e-12 m/s, as bench/rim_history.sh's members: 100.0 + k * 1e-12 in double.
+      EXPECT_EQ(p.scene["projectile"]["speed"].get<double>(), v + double(k) * 1e-12);
+      json same = p.scene, ref = plain[g].scene;
+      same["projectile"].erase("speed");
+      ref["projectile"].erase("speed");
+      EXPECT_EQ(same, ref) << "a member differs from its point only in the perturbed field";
+    }
+    // Member 0 is the point itself: a study that gains replicates keeps its results.
+    EXPECT_EQ(reps[3 * g].id, plain[g].id);
+    EXPECT_EQ(reps[3 * g].scene, plain[g].scene);
+  }
+  std::set<std::string> ids;
+  for (const auto& p : reps) ids.insert(p.id);
+  EXPECT_EQ(ids.size(), 6u);
+  fs::remove_all(d);
+}
+
+TEST(StudyExpansion, ABlocksReplicatesReplaceTheStudysAndMayPerturbAnotherField) {
+  const fs::path d = scratchDir("replicates_block");
+  const auto pts = expandStudy(load(d, R"({ "name": "g", "base": )" + smallImpactScene().dump() + R"(, "replicates": 2,
+    "blocks": [ { "set": { "target.material": "glass" } },
+                { "set": { "target.material": "quartz" }, "replicates": { "count": 3, "field": "target.porosity", "step": 0.01 } },
+                { "set": { "target.poisson": 0.3 }, "replicates": 1 } ] })"));
+  ASSERT_EQ(pts.size(), 2u + 3u + 1u);
+  EXPECT_EQ(pts[1].scene["projectile"]["speed"].get<double>(), pts[0].scene["projectile"]["speed"].get<double>() + 1e-12);
+  const double phi = pts[2].scene["target"]["porosity"].get<double>();
+  EXPECT_EQ(pts[4].scene["target"]["porosity"].get<double>(), phi + 2 * 0.01);
+  EXPECT_EQ(pts[4].coords["replicate_of"].get<std::string>(), pts[2].id);
+  EXPECT_FALSE(pts[5].coords.contains("replicate"));  // one run: no replicate coordinate
+  fs::remove_all(d);
 }

@@ -1,0 +1,93 @@
+// Unit and behaviour: `sweep report --table ensemble` pools each point's replicate members
+// (study "replicates") into one row: their number, mean, spread and standard error.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "study_report.hpp"
+#include "sweep_test_support.hpp"
+
+using namespace crater::sweep;
+using namespace crater::testutil;
+using nlohmann::json;
+
+namespace {
+
+PointData member(const std::string& id, const std::string& of, int k, const std::string& geometry, double R_cm,
+                 double wall_s) {
+  PointData p;
+  p.id = id;
+  p.coords = json::object();
+  if (!of.empty()) p.coords = {{"replicate", k}, {"replicate_of", of}};
+  p.scene = {{"geometry", geometry},
+             {"resolution", {{"h", 0.005}}},
+             {"target", {{"material", "quartz"}}},
+             {"projectile", {{"speed", 100.0}}}};
+  p.result = {{"crater", {{"rim_radius_m", R_cm / 100}, {"depth_m", 0.03}, {"rim_found", true}}},
+              {"run", {{"t_end_s", 0.1}, {"wall_s", wall_s}, {"energy_error", 0.01 * k}}}};
+  return p;
+}
+
+std::vector<std::vector<std::string>> rows(const std::vector<PointData>& pts) { return reportTable("ensemble", pts).rows; }
+
+size_t column(const std::string& name) {
+  const auto h = reportTable("ensemble", {}).header;
+  return size_t(std::find(h.begin(), h.end(), name) - h.begin());
+}
+
+}  // namespace
+
+TEST(ReportEnsemble, PoolsTheMembersOfEachPoint) {
+  // rz: 4.0, 5.0, 6.0 cm (mean 5, sd 1, se 1/sqrt 3); 3d: 5.0, 5.5; one point without replicates.
+  const std::vector<PointData> pts = {member("a0", "a0", 0, "rz", 4.0, 10), member("a1", "a0", 1, "rz", 5.0, 20),
+                                      member("b0", "b0", 0, "3d", 5.0, 100), member("a2", "a0", 2, "rz", 6.0, 30),
+                                      member("b1", "b0", 1, "3d", 5.5, 300), member("c", "", 0, "rz", 7.0, 1)};
+  const auto r = rows(pts);
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_EQ(r[0][column("geometry")], "rz");
+  EXPECT_EQ(r[0][column("members")], "3");
+  EXPECT_EQ(r[0][column("rim_found")], "3");
+  EXPECT_EQ(r[0][column("R_rim_mean_cm")], "5.000");
+  EXPECT_EQ(r[0][column("R_rim_sd_cm")], "1.000");
+  EXPECT_EQ(r[0][column("R_rim_se_cm")], "0.577");
+  EXPECT_EQ(r[0][column("R_rim_min_cm")], "4.000");
+  EXPECT_EQ(r[0][column("R_rim_max_cm")], "6.000");
+  EXPECT_EQ(r[0][column("energy_error_max")], "0.02");
+  EXPECT_EQ(r[0][column("wall_s_mean")], "20.0");
+  EXPECT_EQ(r[1][column("geometry")], "3d");
+  EXPECT_EQ(r[1][column("members")], "2");
+  EXPECT_EQ(r[1][column("R_rim_mean_cm")], "5.250");
+  EXPECT_EQ(r[1][column("R_rim_sd_cm")], "0.354");
+  // A single run: its value, no spread.
+  EXPECT_EQ(r[2][column("members")], "1");
+  EXPECT_EQ(r[2][column("R_rim_mean_cm")], "7.000");
+  EXPECT_EQ(r[2][column("R_rim_sd_cm")], "");
+  // Points whose fields are all in their block's set are labelled by the run.
+  EXPECT_NE(r[0][column("point")].find("rz"), std::string::npos) << r[0][column("point")];
+}
+
+TEST(ReportEnsemble, ASweptStudyWithReplicatesReportsOneRowPerPoint) {
+  // Unstruck 3 cm targets without gravity, 1e-5 s: milliseconds per run. The replicates
+  // perturb the porosity; two porosities x 3 members.
+  const fs::path d = scratchDir("report_ensemble");
+  writeFile(d / "s.json", R"({ "name": "ens", "base": { "geometry": "3d", "projectile": null, "gravity": 0.0,
+      "target": { "shape": "hemisphere", "radius": 0.03, "shell": 0.005, "material": "quartz",
+                  "porosity": 0.4, "poisson": 0.25 },
+      "resolution": { "h": 0.005 }, "run": { "end_time": 1e-5 } },
+    "grid": { "target.porosity": [0.35, 0.4] },
+    "replicates": { "count": 3, "field": "target.porosity", "step": 1e-9 } })");
+  const std::string sweep = std::string(SWEEP_BIN), study = (d / "s.json").string(), work = " --workdir " + (d / "w").string();
+  const auto run = runCommand(sweep + " run " + study + work + " --quiet --jobs 2 --threads 1");
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto rep = runCommand(sweep + " report " + study + work + " --table ensemble --format csv");
+  ASSERT_EQ(rep.status, 0) << rep.output;
+  EXPECT_NE(rep.output.find("\ntarget.porosity=0.35,3d,3,"), std::string::npos) << rep.output;
+  EXPECT_NE(rep.output.find("\ntarget.porosity=0.4,3d,3,"), std::string::npos) << rep.output;
+  EXPECT_EQ(std::count(rep.output.begin(), rep.output.end(), '\n'), 3) << rep.output;
+  // sweep results lists every member with its replicate number.
+  const auto res = runCommand(sweep + " results " + study + work + " --format csv");
+  ASSERT_EQ(res.status, 0) << res.output;
+  EXPECT_NE(res.output.find("target.porosity,replicate,status"), std::string::npos) << res.output;
+  EXPECT_EQ(std::count(res.output.begin(), res.output.end(), '\n'), 7) << res.output;
+  fs::remove_all(d);
+}
