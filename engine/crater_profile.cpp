@@ -183,7 +183,10 @@ CraterMetrics measureCrater(const SurfaceProfile& initial, const SurfaceProfile&
   m.rim_height = top - level;
   m.floor_z = lowest - level;
   m.depth = top - lowest;
-  m.found = m.rim_height > 0.0;
+  // A rim stands above the lattice's round-off: an unstruck target settles into bumps of
+  // nanometres, and its highest one is no rim. 1% of a bin (50 um at h = 0.5 cm) is far below
+  // any crater's rim (the recorded runs end with rims of 0.48-2 h) and far above settling.
+  m.found = m.rim_height > 0.01 * fin.bin;
   return m;
 }
 

@@ -99,3 +99,21 @@ TEST(CraterProfile, LooseGrainsOnTheBlanketDoNotMoveTheRim) {
   EXPECT_EQ(grains.rim_radius, clean.rim_radius);
   EXPECT_EQ(grains.rim_height, clean.rim_height);
 }
+
+TEST(CraterProfile, AFlatTargetsSettlingBumpIsNoRim) {
+  // An unstruck target settles into nanometre bumps; the highest of them is not a crater rim.
+  // A rim of 1 mm (0.4 h) is.
+  for (const double bump : {6e-9, 1e-3}) {
+    Particles flat, bumped;
+    const int n = int(kR / kH);
+    for (int i = 0; i < n; ++i) {
+      const double r = (i + 0.5) * kH;
+      addColumn(flat, r, 0.0, 0.0);
+      addColumn(bumped, r, 0.0, i == 10 ? bump : 0.0);
+    }
+    const std::vector<int> nb(flat.size(), 100);
+    const CraterMetrics m = measureCrater(surfaceProfile(flat, nb, options(true)), surfaceProfile(bumped, nb, options(true)));
+    EXPECT_EQ(m.found, bump > 1e-6) << "bump " << bump;
+    EXPECT_NEAR(m.rim_height, bump, 1e-12);
+  }
+}

@@ -130,8 +130,9 @@ TEST(AutoEnd, StopsWhenNothingChangesAndSaysWhy) {
   EXPECT_EQ(r["run"]["stop_reason"].get<std::string>(), "crater_stopped_growing");
   EXPECT_NEAR(r["run"]["t_end_s"].get<double>(), 11 * 0.0005, 0.0006);  // 11 checks of end_time / 100
   EXPECT_GE(r["run"]["auto_end"]["stable_checks"].get<int>(), 10);
-  // Its history holds every check up to the stop, none with a rim higher than the settling's
-  // round-off (the "rim" of a flat target is its highest bump, nanometres).
+  // Its history holds every check up to the stop, none with a rim: the highest bump of a flat
+  // target is the settling's round-off (nanometres), no crater rim.
+  EXPECT_FALSE(r["crater"]["rim_found"].get<bool>());
   std::ifstream hc(dir / "out" / "crater_history.csv");
   std::string line;
   std::getline(hc, line);
@@ -140,7 +141,8 @@ TEST(AutoEnd, StopsWhenNothingChangesAndSaysWhy) {
   for (; std::getline(hc, line); ++rows) {
     double t, R, d, H, found, ke;
     ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &t, &R, &d, &H, &found, &ke), 6);
-    rims += found > 0.5 && H > 1e-6;
+    rims += found > 0.5;
+    EXPECT_LT(H, 1e-6) << "at t = " << t;
     t_last = t;
   }
   EXPECT_EQ(rows, int(std::lround(r["run"]["t_end_s"].get<double>() / 0.0005)));
