@@ -132,11 +132,29 @@ def tradeoff(d, ax):
     ax.set_title("Speed-accuracy trade")
 
 
+def ensemble(d, ax):
+    # Each point's replicate members (dots) with their mean +- one standard deviation (thin bar)
+    # and +- one standard error (thick bar).
+    for i, g in enumerate(d["groups"]):
+        ax.plot([i] * len(g["R_rim_cm"]), g["R_rim_cm"], "o", ms=4, alpha=0.5, color="C%d" % (i % 10))
+        if "mean" in g:
+            if "sd" in g:
+                ax.errorbar([i + 0.2], [g["mean"]], yerr=[g["sd"]], fmt="none", ecolor="k", elinewidth=0.8, capsize=3)
+                ax.errorbar([i + 0.2], [g["mean"]], yerr=[g["se"]], fmt="s", color="k", ms=4, elinewidth=2.5)
+            else:
+                ax.plot([i + 0.2], [g["mean"]], "s", color="k", ms=4)
+    ax.set_xlim(-0.6, len(d["groups"]) - 0.2)
+    ax.set_xticks(range(len(d["groups"])))
+    ax.set_xticklabels(["%s\n(%d runs)" % (g["label"], len(g["R_rim_cm"])) for g in d["groups"]], fontsize=7)
+    ax.set_ylabel("$R_{rim}$ [cm]")
+    ax.set_title("Replicates: members, mean $\\pm$ sd (thin) and $\\pm$ se (thick)")
+
+
 def main():
     data = json.load(open(sys.argv[1]))
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
     {"scaling": scaling, "attenuation": attenuation, "peak-pressure": peak_pressure, "seismic": seismic, "sound-speed": sound_speed,
-     "profile": profile, "tradeoff": tradeoff}[data["figure"]](data, ax)
+     "profile": profile, "tradeoff": tradeoff, "ensemble": ensemble}[data["figure"]](data, ax)
     if ax.get_legend_handles_labels()[0]:
         ax.legend(fontsize=7)
     fig.tight_layout()

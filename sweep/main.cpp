@@ -72,8 +72,8 @@ int main(int argc, char** argv) {
   report->add_option("--axis", axis, "convergence: the swept field (default: resolution.h or target.radius)");
   auto* plot = app.add_subcommand("plot", "one figure of the study as PNG (matplotlib)");
   common(plot);
-  plot->add_option("--figure", figure, "scaling, attenuation, peak-pressure, seismic, sound-speed, profile or tradeoff")
-      ->required()->check(CLI::IsMember({"scaling", "attenuation", "peak-pressure", "seismic", "sound-speed", "profile", "tradeoff"}));
+  plot->add_option("--figure", figure, "scaling, attenuation, peak-pressure, seismic, sound-speed, profile, tradeoff or ensemble")
+      ->required()->check(CLI::IsMember({"scaling", "attenuation", "peak-pressure", "seismic", "sound-speed", "profile", "tradeoff", "ensemble"}));
   plot->add_option("--out", out, "output PNG file")->required();
   plot->add_option("--axis", axis, "tradeoff: the swept field (default: resolution.h or target.radius)");
 

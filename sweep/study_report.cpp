@@ -393,6 +393,19 @@ json figureData(const std::string& figure, const std::vector<PointData>& pts, co
       runs.push_back({{"label", label}, {"csv", p.dir + "/profile.csv"}, {"R_rim_m", p.metric("crater.rim_radius_m")}});
     }
     d["runs"] = runs;
+  } else if (figure == "ensemble") {
+    json groups = json::array();
+    for (const auto& g : ensembleGroups(pts)) {
+      std::vector<double> R;
+      for (const PointData* p : g.members)
+        if (std::isfinite(p->metric("crater.rim_radius_m"))) R.push_back(100 * p->metric("crater.rim_radius_m"));
+      const Spread sR = spread(R);
+      json gj = {{"label", g.label}, {"geometry", geometryOf(*g.members.front())}, {"R_rim_cm", R}};
+      if (std::isfinite(sR.mean)) gj["mean"] = sR.mean;
+      if (std::isfinite(sR.sd)) gj["sd"] = sR.sd, gj["se"] = sR.se;
+      groups.push_back(gj);
+    }
+    d["groups"] = groups;
   } else if (figure == "tradeoff") {
     const Table t = reportTable("convergence", pts, axis);
     json rows = json::array();
@@ -401,7 +414,7 @@ json figureData(const std::string& figure, const std::vector<PointData>& pts, co
     d["columns"] = t.header;
     d["rows"] = rows;
   } else {
-    throw SceneError("--figure " + figure + ": expected scaling, attenuation, peak-pressure, seismic, sound-speed, profile or tradeoff");
+    throw SceneError("--figure " + figure + ": expected scaling, attenuation, peak-pressure, seismic, sound-speed, profile, tradeoff or ensemble");
   }
   return d;
 }
@@ -449,7 +462,7 @@ int runReport(const std::string& study_file, const std::string& table, const Vie
   std::cout << reportTable(table, pts, axis).render(o.format);
   if (!figures_dir.empty()) {
     fs::create_directories(figures_dir);
-    for (const std::string f : {"scaling", "attenuation", "peak-pressure", "seismic", "sound-speed", "profile", "tradeoff"})
+    for (const std::string f : {"scaling", "attenuation", "peak-pressure", "seismic", "sound-speed", "profile", "tradeoff", "ensemble"})
       if (drawFigure(figureData(f, pts, axis), figures_dir + "/" + f + ".png") != 0) return 1;
   }
   return 0;

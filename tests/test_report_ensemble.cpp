@@ -66,6 +66,17 @@ TEST(ReportEnsemble, PoolsTheMembersOfEachPoint) {
   EXPECT_NE(r[0][column("point")].find("rz"), std::string::npos) << r[0][column("point")];
 }
 
+TEST(ReportEnsemble, FigureDataHoldsEveryMember) {
+  const std::vector<PointData> pts = {member("a0", "a0", 0, "rz", 4.0, 10), member("b0", "b0", 0, "3d", 5.0, 100),
+                                      member("a1", "a0", 1, "rz", 6.0, 20)};
+  const json d = figureData("ensemble", pts);
+  ASSERT_EQ(d["groups"].size(), 2u);
+  EXPECT_EQ(d["groups"][0]["R_rim_cm"], json({4.0, 6.0}));
+  EXPECT_DOUBLE_EQ(d["groups"][0]["mean"].get<double>(), 5.0);
+  EXPECT_EQ(d["groups"][1]["geometry"], "3d");
+  EXPECT_FALSE(d["groups"][1].contains("sd"));  // one run
+}
+
 TEST(ReportEnsemble, ASweptStudyWithReplicatesReportsOneRowPerPoint) {
   // Unstruck 3 cm targets without gravity, 1e-5 s: milliseconds per run. The replicates
   // perturb the porosity; two porosities x 3 members.
