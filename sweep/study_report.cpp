@@ -210,6 +210,16 @@ std::vector<EnsembleGroup> ensembleGroups(const std::vector<PointData>& pts) {
   return out;
 }
 
+/// Speeds that differ by more than 1e-6 of their size: the replicates of one point (study.hpp),
+/// whose speeds differ by k x 1e-12 m/s, are one speed, and a fit needs two.
+size_t distinctSpeeds(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  size_t n = 0;
+  for (size_t i = 0; i < v.size(); ++i)
+    if (i == 0 || v[i] - v[i - 1] > 1e-6 * std::abs(v[i])) ++n;
+  return n;
+}
+
 std::string convergenceAxis(const std::vector<PointData>& pts, const std::string& axis) {
   if (!axis.empty()) return axis;
   std::set<double> h, r;
@@ -240,8 +250,7 @@ Table reportTable(const std::string& table, const std::vector<PointData>& pts, c
     t.header = {"material", "points", "a", "a_experiment", "mu", "b", "mu/(3(2+mu))", "C0", "C0_at_a_experiment",
                 "A_core", "beta_core"};
     for (const auto& [mat, s] : piSeries(pts)) {
-      std::set<double> speeds(s.v.begin(), s.v.end());
-      if (speeds.size() < 2) {
+      if (distinctSpeeds(s.v) < 2) {
         t.rows.push_back({mat, std::to_string(s.v.size()), "(needs 2+ speeds)", fmt(experimentalA(mat), "%.2f")});
         continue;
       }
@@ -331,8 +340,7 @@ json figureData(const std::string& figure, const std::vector<PointData>& pts, co
     json mats = json::array();
     for (const auto& [mat, s] : piSeries(pts)) {
       json m = {{"material", mat}, {"pi_2", s.pi2}, {"pi_R", s.piR}, {"a_experiment", experimentalA(mat)}};
-      std::set<double> speeds(s.v.begin(), s.v.end());
-      if (speeds.size() >= 2) {
+      if (distinctSpeeds(s.v) >= 2) {
         const auto f = analysis::fitPowerLaw(s.pi2, s.piR);
         m["fit"] = {{"a", f.exponent}, {"log10_K", f.log10_coefficient}, {"se_a", f.se_exponent}};
       }

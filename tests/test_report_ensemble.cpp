@@ -77,6 +77,23 @@ TEST(ReportEnsemble, FigureDataHoldsEveryMember) {
   EXPECT_FALSE(d["groups"][1].contains("sd"));  // one run
 }
 
+TEST(ReportEnsemble, ReplicatesOfOneSpeedAreNotAVelocitySeries) {
+  // Members of one point differ in speed by k x 1e-12 m/s: no pi-scaling fit over them.
+  std::vector<PointData> pts;
+  for (int k = 0; k < 3; ++k) {
+    PointData p = member("m" + std::to_string(k), "m0", k, "rz", 4.0 + k, 10);
+    p.scene["gravity"] = 9.8;
+    p.scene["target"] = {{"material", "quartz"}, {"porosity", 0.4}, {"poisson", 0.25}};
+    p.scene["projectile"] = {{"material", "polycarbonate"}, {"radius", 0.005}, {"speed", 100.0 + k * 1e-12}};
+    p.result["projectile"] = {{"mass_kg", 9.4e-4}, {"modelled_fraction", 1.0}};
+    pts.push_back(p);
+  }
+  const Table t = reportTable("scaling", pts);
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0][2], "(needs 2+ speeds)");
+  EXPECT_FALSE(figureData("scaling", pts)["materials"][0].contains("fit"));
+}
+
 TEST(ReportEnsemble, ASweptStudyWithReplicatesReportsOneRowPerPoint) {
   // Unstruck 3 cm targets without gravity, 1e-5 s: milliseconds per run. The replicates
   // perturb the porosity; two porosities x 3 members.
