@@ -185,9 +185,10 @@ Spread spread(const std::vector<double>& v) {
   return s;
 }
 
-/// A point and its replicate members: the runs whose coordinates differ only in "replicate".
+/// A point and its replicate members: the runs of the same "replicate_of" (a point without
+/// replicates is a group of one).
 struct EnsembleGroup {
-  std::string label;  ///< "field=value, ..." without the replicate ("base" for a single point)
+  std::string label;  ///< its swept "field=value, ...", or the run's label when nothing is swept
   std::vector<const PointData*> members;
 };
 
@@ -314,10 +315,13 @@ Table reportTable(const std::string& table, const std::vector<PointData>& pts, c
       double err = 0.0;
       int found = 0;
       for (const PointData* p : g.members) {
-        const double r = p->metric("crater.rim_radius_m");
-        if (std::isfinite(r)) R.push_back(100 * r);
-        if (std::isfinite(p->metric("crater.depth_m"))) d.push_back(100 * p->metric("crater.depth_m"));
-        found += p->metric("crater.rim_found", 0) != 0 ? 1 : 0;
+        // The crater statistics are over the members that found a rim (a crater that fills the
+        // target has none; its "rim" is the highest point anywhere).
+        if (p->metric("crater.rim_found", 0) != 0) {
+          ++found;
+          R.push_back(100 * p->metric("crater.rim_radius_m"));
+          d.push_back(100 * p->metric("crater.depth_m"));
+        }
         te.push_back(1e3 * p->metric("run.t_end_s"));
         wall.push_back(p->metric("run.wall_s"));
         err = std::max(err, std::abs(p->metric("run.energy_error", 0.0)));
@@ -406,7 +410,7 @@ json figureData(const std::string& figure, const std::vector<PointData>& pts, co
     for (const auto& g : ensembleGroups(pts)) {
       std::vector<double> R;
       for (const PointData* p : g.members)
-        if (std::isfinite(p->metric("crater.rim_radius_m"))) R.push_back(100 * p->metric("crater.rim_radius_m"));
+        if (p->metric("crater.rim_found", 0) != 0) R.push_back(100 * p->metric("crater.rim_radius_m"));
       const Spread sR = spread(R);
       json gj = {{"label", g.label}, {"geometry", geometryOf(*g.members.front())}, {"R_rim_cm", R}};
       if (std::isfinite(sR.mean)) gj["mean"] = sR.mean;

@@ -62,6 +62,13 @@ TEST(ReportEnsemble, PoolsTheMembersOfEachPoint) {
   EXPECT_EQ(r[2][column("members")], "1");
   EXPECT_EQ(r[2][column("R_rim_mean_cm")], "7.000");
   EXPECT_EQ(r[2][column("R_rim_sd_cm")], "");
+  // A member without a rim (a crater filling the target) is counted but not averaged.
+  std::vector<PointData> with_miss = pts;
+  with_miss[3].result["crater"]["rim_found"] = false;  // a2, the 6 cm rim
+  const auto m = rows(with_miss);
+  EXPECT_EQ(m[0][column("members")], "3");
+  EXPECT_EQ(m[0][column("rim_found")], "2");
+  EXPECT_EQ(m[0][column("R_rim_mean_cm")], "4.500");
   // Points whose fields are all in their block's set are labelled by the run.
   EXPECT_NE(r[0][column("point")].find("rz"), std::string::npos) << r[0][column("point")];
 }
