@@ -221,6 +221,44 @@ size_t distinctSpeeds(std::vector<double> v) {
   return n;
 }
 
+/// The convergence table of a study with replicates: one row per point, its members' mean rim
+/// (over those that found one) with its standard error, and the mean cost of one run.
+Table pooledConvergence(const std::string& ax, bool by_h, std::vector<EnsembleGroup> groups) {
+  auto key = [&](const EnsembleGroup& g) {
+    const json v = valueAt(g.members.front()->scene, ax);
+    return v.is_number() ? v.get<double>() : NAN;
+  };
+  std::stable_sort(groups.begin(), groups.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
+  struct Row {
+    Spread R, d, steps, wall;
+  };
+  std::vector<Row> rows;
+  for (const auto& g : groups) {
+    std::vector<double> R, d, steps, wall;
+    for (const PointData* p : g.members) {
+      if (p->metric("crater.rim_found", 0) != 0) {
+        R.push_back(100 * p->metric("crater.rim_radius_m"));
+        d.push_back(100 * p->metric("crater.depth_m"));
+      }
+      steps.push_back(p->metric("run.steps"));
+      wall.push_back(p->metric("run.wall_s"));
+    }
+    rows.push_back({spread(R), spread(d), spread(steps), spread(wall)});
+  }
+  Table t;
+  t.header = {ax, "members", "R_rim_cm", "R_rim_se_cm", "change_vs_reference_pct", "d_c_cm", "particles", "steps",
+              "wall_s", "reference"};
+  const size_t ref = by_h ? 0 : groups.size() - 1;  // the finest h or the largest target
+  for (size_t i = 0; i < groups.size(); ++i) {
+    const double R = rows[i].R.mean, R0 = rows[ref].R.mean;
+    t.rows.push_back({fmt(key(groups[i]), "%.5g"), std::to_string(groups[i].members.size()), fmt(R, "%.3f"),
+                      fmt(rows[i].R.se, "%.3f"), fmt(100 * (R - R0) / R0, "%+.1f"), fmt(rows[i].d.mean, "%.3f"),
+                      fmt(groups[i].members.front()->metric("run.particles"), "%.0f"), fmt(rows[i].steps.mean, "%.0f"),
+                      fmt(rows[i].wall.mean, "%.1f"), i == ref ? "yes" : ""});
+  }
+  return t;
+}
+
 std::string convergenceAxis(const std::vector<PointData>& pts, const std::string& axis) {
   if (!axis.empty()) return axis;
   std::set<double> h, r;
@@ -286,6 +324,9 @@ Table reportTable(const std::string& table, const std::vector<PointData>& pts, c
   } else if (table == "convergence") {
     const std::string ax = convergenceAxis(pts, axis);
     const bool by_h = ax == "resolution.h";
+    auto groups = ensembleGroups(pts);
+    if (std::any_of(groups.begin(), groups.end(), [](const EnsembleGroup& g) { return g.members.size() > 1; }))
+      return pooledConvergence(ax, by_h, groups);
     std::vector<const PointData*> v;
     for (const auto& p : pts) v.push_back(&p);
     auto key = [&](const PointData* p) { return valueAt(p->scene, ax).is_number() ? valueAt(p->scene, ax).get<double>() : NAN; };

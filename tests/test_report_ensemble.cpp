@@ -101,6 +101,28 @@ TEST(ReportEnsemble, ReplicatesOfOneSpeedAreNotAVelocitySeries) {
   EXPECT_FALSE(figureData("scaling", pts)["materials"][0].contains("fit"));
 }
 
+TEST(ReportEnsemble, ConvergencePoolsTheMembersOfEachResolution) {
+  // h = 0.5 cm: 4 and 6 cm (mean 5); h = 0.25 cm: 5.5 and 6.5 cm (mean 6, the reference).
+  std::vector<PointData> pts = {member("c0", "c0", 0, "rz", 4.0, 10), member("c1", "c0", 1, "rz", 6.0, 30),
+                                member("f0", "f0", 0, "rz", 5.5, 100), member("f1", "f0", 1, "rz", 6.5, 300)};
+  for (size_t i = 2; i < 4; ++i) pts[i].scene["resolution"]["h"] = 0.0025;
+  const Table t = reportTable("convergence", pts, "resolution.h");
+  auto col = [&](const std::string& n) { return size_t(std::find(t.header.begin(), t.header.end(), n) - t.header.begin()); };
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0][0], "0.0025");
+  EXPECT_EQ(t.rows[0][col("members")], "2");
+  EXPECT_EQ(t.rows[0][col("R_rim_cm")], "6.000");
+  EXPECT_EQ(t.rows[0][col("R_rim_se_cm")], "0.500");
+  EXPECT_EQ(t.rows[0][col("reference")], "yes");
+  EXPECT_EQ(t.rows[1][col("R_rim_cm")], "5.000");
+  EXPECT_EQ(t.rows[1][col("change_vs_reference_pct")], "-16.7");
+  EXPECT_EQ(t.rows[1][col("wall_s")], "20.0");  // the cost of one run
+  // Without replicates: one row per run, as before.
+  const Table plain = reportTable("convergence", {pts[0], pts[2]}, "resolution.h");
+  EXPECT_EQ(plain.header.size(), 8u);
+  EXPECT_EQ(plain.rows.size(), 2u);
+}
+
 TEST(ReportEnsemble, ASweptStudyWithReplicatesReportsOneRowPerPoint) {
   // Unstruck 3 cm targets without gravity, 1e-5 s: milliseconds per run. The replicates
   // perturb the porosity; two porosities x 3 members.
