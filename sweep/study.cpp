@@ -365,7 +365,7 @@ std::vector<StudyPoint> expandStudy(const StudySpec& s) {
             setFieldByPath(member, rep.field, json(base_value.get<double>() + double(k) * rep.step), rep_where);
             p.scene = parsed(member);
           }
-          p.id = pointId(p.scene);
+          p.id = k == 0 ? first_id : pointId(p.scene);
           p.coords = coords;
           if (rep.count > 1) {
             p.coords["replicate"] = k;

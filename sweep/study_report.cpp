@@ -211,6 +211,38 @@ std::vector<EnsembleGroup> ensembleGroups(const std::vector<PointData>& pts) {
   return out;
 }
 
+/// What the reports take from a group's members. The crater figures are over the members that
+/// found a rim (a crater that fills the target has none; its "rim" is the highest point
+/// anywhere); the run figures over all members.
+struct GroupStats {
+  std::vector<double> R_cm, d_cm;
+  Spread R, d, steps, wall, t_end_ms;
+  int found = 0;
+  double energy_error_max = 0.0;
+};
+
+GroupStats statsOf(const EnsembleGroup& g) {
+  GroupStats s;
+  std::vector<double> steps, wall, t_end;
+  for (const PointData* p : g.members) {
+    if (p->metric("crater.rim_found", 0) != 0) {
+      ++s.found;
+      s.R_cm.push_back(100 * p->metric("crater.rim_radius_m"));
+      s.d_cm.push_back(100 * p->metric("crater.depth_m"));
+    }
+    steps.push_back(p->metric("run.steps"));
+    wall.push_back(p->metric("run.wall_s"));
+    t_end.push_back(1e3 * p->metric("run.t_end_s"));
+    s.energy_error_max = std::max(s.energy_error_max, std::abs(p->metric("run.energy_error", 0.0)));
+  }
+  s.R = spread(s.R_cm);
+  s.d = spread(s.d_cm);
+  s.steps = spread(steps);
+  s.wall = spread(wall);
+  s.t_end_ms = spread(t_end);
+  return s;
+}
+
 /// Speeds that differ by more than 1e-6 of their size: the replicates of one point (study.hpp),
 /// whose speeds differ by k x 1e-12 m/s, are one speed, and a fit needs two.
 size_t distinctSpeeds(std::vector<double> v) {
@@ -229,22 +261,8 @@ Table pooledConvergence(const std::string& ax, bool by_h, std::vector<EnsembleGr
     return v.is_number() ? v.get<double>() : NAN;
   };
   std::stable_sort(groups.begin(), groups.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
-  struct Row {
-    Spread R, d, steps, wall;
-  };
-  std::vector<Row> rows;
-  for (const auto& g : groups) {
-    std::vector<double> R, d, steps, wall;
-    for (const PointData* p : g.members) {
-      if (p->metric("crater.rim_found", 0) != 0) {
-        R.push_back(100 * p->metric("crater.rim_radius_m"));
-        d.push_back(100 * p->metric("crater.depth_m"));
-      }
-      steps.push_back(p->metric("run.steps"));
-      wall.push_back(p->metric("run.wall_s"));
-    }
-    rows.push_back({spread(R), spread(d), spread(steps), spread(wall)});
-  }
+  std::vector<GroupStats> rows;
+  for (const auto& g : groups) rows.push_back(statsOf(g));
   Table t;
   t.header = {ax, "members", "R_rim_cm", "R_rim_se_cm", "change_vs_reference_pct", "d_c_cm", "particles", "steps",
               "wall_s", "reference"};
@@ -352,26 +370,11 @@ Table reportTable(const std::string& table, const std::vector<PointData>& pts, c
                 "R_rim_min_cm", "R_rim_max_cm", "d_c_mean_cm", "d_c_se_cm", "t_end_mean_ms", "energy_error_max",
                 "wall_s_mean"};
     for (const auto& g : ensembleGroups(pts)) {
-      std::vector<double> R, d, te, wall;
-      double err = 0.0;
-      int found = 0;
-      for (const PointData* p : g.members) {
-        // The crater statistics are over the members that found a rim (a crater that fills the
-        // target has none; its "rim" is the highest point anywhere).
-        if (p->metric("crater.rim_found", 0) != 0) {
-          ++found;
-          R.push_back(100 * p->metric("crater.rim_radius_m"));
-          d.push_back(100 * p->metric("crater.depth_m"));
-        }
-        te.push_back(1e3 * p->metric("run.t_end_s"));
-        wall.push_back(p->metric("run.wall_s"));
-        err = std::max(err, std::abs(p->metric("run.energy_error", 0.0)));
-      }
-      const Spread sR = spread(R), sd = spread(d), st = spread(te), sw = spread(wall);
-      t.rows.push_back({g.label, geometryOf(*g.members.front()), std::to_string(g.members.size()), std::to_string(found),
-                        fmt(sR.mean, "%.3f"), fmt(sR.sd, "%.3f"), fmt(sR.se, "%.3f"), fmt(sR.min, "%.3f"),
-                        fmt(sR.max, "%.3f"), fmt(sd.mean, "%.3f"), fmt(sd.se, "%.3f"), fmt(st.mean, "%.1f"),
-                        fmt(err, "%.3g"), fmt(sw.mean, "%.1f")});
+      const GroupStats st = statsOf(g);
+      t.rows.push_back({g.label, geometryOf(*g.members.front()), std::to_string(g.members.size()), std::to_string(st.found),
+                        fmt(st.R.mean, "%.3f"), fmt(st.R.sd, "%.3f"), fmt(st.R.se, "%.3f"), fmt(st.R.min, "%.3f"),
+                        fmt(st.R.max, "%.3f"), fmt(st.d.mean, "%.3f"), fmt(st.d.se, "%.3f"), fmt(st.t_end_ms.mean, "%.1f"),
+                        fmt(st.energy_error_max, "%.3g"), fmt(st.wall.mean, "%.1f")});
     }
   } else {
     throw SceneError("--table " + table + ": expected runs, scaling, convergence, porosity-poisson or ensemble");
@@ -449,13 +452,10 @@ json figureData(const std::string& figure, const std::vector<PointData>& pts, co
   } else if (figure == "ensemble") {
     json groups = json::array();
     for (const auto& g : ensembleGroups(pts)) {
-      std::vector<double> R;
-      for (const PointData* p : g.members)
-        if (p->metric("crater.rim_found", 0) != 0) R.push_back(100 * p->metric("crater.rim_radius_m"));
-      const Spread sR = spread(R);
-      json gj = {{"label", g.label}, {"geometry", geometryOf(*g.members.front())}, {"R_rim_cm", R}};
-      if (std::isfinite(sR.mean)) gj["mean"] = sR.mean;
-      if (std::isfinite(sR.sd)) gj["sd"] = sR.sd, gj["se"] = sR.se;
+      const GroupStats st = statsOf(g);
+      json gj = {{"label", g.label}, {"geometry", geometryOf(*g.members.front())}, {"R_rim_cm", st.R_cm}};
+      if (std::isfinite(st.R.mean)) gj["mean"] = st.R.mean;
+      if (std::isfinite(st.R.sd)) gj["sd"] = st.R.sd, gj["se"] = st.R.se;
       groups.push_back(gj);
     }
     d["groups"] = groups;
