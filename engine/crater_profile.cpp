@@ -124,6 +124,45 @@ CraterPlanform measurePlanform(const Particles& P, const std::vector<int>& neigh
   return pf;
 }
 
+namespace {
+
+/// The apparent crater of a profile about `level` (CraterMetrics). Bins without a grounded
+/// particle inside the cavity (a column of the central jet still in flight) take the height
+/// interpolated between their finite neighbours.
+void measureApparentCrater(const SurfaceProfile& fin, double level, CraterMetrics& m) {
+  const size_t n = fin.z.size();
+  std::vector<double> z = fin.z;
+  for (size_t b = 0; b < n; ++b) {
+    if (std::isfinite(z[b])) continue;
+    size_t lo = b, hi = b;
+    while (lo > 0 && !std::isfinite(fin.z[lo])) --lo;
+    while (hi + 1 < n && !std::isfinite(fin.z[hi])) ++hi;
+    const bool l = std::isfinite(fin.z[lo]), u = std::isfinite(fin.z[hi]);
+    if (l && u) z[b] = fin.z[lo] + (fin.z[hi] - fin.z[lo]) * double(b - lo) / double(hi - lo);
+    else if (l || u) z[b] = l ? fin.z[lo] : fin.z[hi];
+  }
+  if (n == 0 || !std::isfinite(z[0]) || z[0] >= level) return;
+  double volume = 0.0, deepest = 0.0;
+  for (size_t b = 0; b < n; ++b) {
+    if (!std::isfinite(z[b])) return;
+    if (z[b] >= level) {
+      // A cavity is deeper than the quarter bin the undisturbed surface settles within (the
+      // "interior" of the rim search below); an unstruck target's nanometre dips are none.
+      if (deepest <= 0.25 * fin.bin) return;
+      // The level crossing between the bin centres b - 1 and b, linear in between.
+      const double f = (level - z[b - 1]) / (z[b] - z[b - 1]);
+      m.apparent_radius = fin.r[b - 1] + f * (fin.r[b] - fin.r[b - 1]);
+      m.apparent_volume = volume;
+      m.apparent_found = true;
+      return;
+    }
+    volume += 2.0 * M_PI * fin.r[b] * fin.bin * (level - z[b]);
+    deepest = std::max(deepest, level - z[b]);
+  }
+}
+
+}  // namespace
+
 CraterMetrics measureCrater(const SurfaceProfile& initial, const SurfaceProfile& fin) {
   CraterMetrics m;
   const size_t n = std::min(initial.z.size(), fin.z.size());
@@ -134,6 +173,7 @@ CraterMetrics measureCrater(const SurfaceProfile& initial, const SurfaceProfile&
     if (std::isfinite(initial.z[b])) { level += initial.z[b]; ++cnt; }
   if (cnt == 0) return m;
   level /= cnt;
+  measureApparentCrater(fin, level, m);
   // Highest point of the rim (MODEL.md 6): going outward from the crater's interior (below the
   // pre-impact level), the first maximum above the level whose outer flank then falls by at
   // least half its height above the level. A higher bump further out is landed ejecta, not the

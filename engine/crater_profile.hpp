@@ -20,6 +20,15 @@ struct CraterMetrics {
   double rim_height = 0.0;   ///< rim top above the pre-impact level [m]
   double floor_z = 0.0;      ///< lowest floor point relative to the pre-impact level [m]
   bool found = false;        ///< a rim above the pre-impact level exists
+  /// The apparent crater (the cavity below the pre-impact level): its radius, where the profile
+  /// first rises back to the level going out from the centre, and its volume 2 pi int r (level -
+  /// z_s) dr inside that radius, over the whole circle (a quarter target's profile stands for
+  /// the full crater). Both are integrals of the profile, so they do not jump by a bin when one
+  /// landed ring or column becomes the rim crest. For an oblique impact they are those of the
+  /// azimuthal median profile.
+  double apparent_radius = 0.0;  ///< [m]
+  double apparent_volume = 0.0;  ///< [m^3]
+  bool apparent_found = false;   ///< the centre lies below the level and the profile rises back to it
 };
 
 struct ProfileOptions {

@@ -371,7 +371,8 @@ nlohmann::json Simulation::run(const RunOptions& o) {
   res["engine"] = {{"version", kVersion}, {"commit", kCommit}};
   res["scene"] = scene_.resolved();
   res["crater"] = {{"rim_radius_m", cm.rim_radius}, {"depth_m", cm.depth}, {"rim_height_m", cm.rim_height},
-                   {"floor_m", cm.floor_z}, {"rim_found", cm.found}};
+                   {"floor_m", cm.floor_z}, {"rim_found", cm.found}, {"apparent_found", cm.apparent_found},
+                   {"apparent_radius_m", cm.apparent_radius}, {"apparent_volume_m3", cm.apparent_volume}};
   if (scene_.geometry == Geometry::ThreeD) {
     double level = 0.0;
     int cnt = 0;

@@ -217,14 +217,19 @@ std::vector<EnsembleGroup> ensembleGroups(const std::vector<PointData>& pts) {
 struct GroupStats {
   std::vector<double> R_cm, d_cm;
   Spread R, d, steps, wall, t_end_ms;
+  Spread R_app, V_app;  ///< the apparent crater (crater_profile.hpp), over the members that have one
   int found = 0;
   double energy_error_max = 0.0;
 };
 
 GroupStats statsOf(const EnsembleGroup& g) {
   GroupStats s;
-  std::vector<double> steps, wall, t_end;
+  std::vector<double> steps, wall, t_end, R_app, V_app;
   for (const PointData* p : g.members) {
+    if (p->metric("crater.apparent_found", 0) != 0) {
+      R_app.push_back(100 * p->metric("crater.apparent_radius_m"));
+      V_app.push_back(1e6 * p->metric("crater.apparent_volume_m3"));
+    }
     if (p->metric("crater.rim_found", 0) != 0) {
       ++s.found;
       s.R_cm.push_back(100 * p->metric("crater.rim_radius_m"));
@@ -240,6 +245,8 @@ GroupStats statsOf(const EnsembleGroup& g) {
   s.steps = spread(steps);
   s.wall = spread(wall);
   s.t_end_ms = spread(t_end);
+  s.R_app = spread(R_app);
+  s.V_app = spread(V_app);
   return s;
 }
 
@@ -368,13 +375,14 @@ Table reportTable(const std::string& table, const std::vector<PointData>& pts, c
     // One row per point of the study, its replicate members pooled (study.hpp: "replicates").
     t.header = {"point", "geometry", "members", "rim_found", "R_rim_mean_cm", "R_rim_sd_cm", "R_rim_se_cm",
                 "R_rim_min_cm", "R_rim_max_cm", "d_c_mean_cm", "d_c_se_cm", "t_end_mean_ms", "energy_error_max",
-                "wall_s_mean"};
+                "wall_s_mean", "R_app_mean_cm", "R_app_se_cm", "V_app_mean_cm3", "V_app_se_cm3"};
     for (const auto& g : ensembleGroups(pts)) {
       const GroupStats st = statsOf(g);
       t.rows.push_back({g.label, geometryOf(*g.members.front()), std::to_string(g.members.size()), std::to_string(st.found),
                         fmt(st.R.mean, "%.3f"), fmt(st.R.sd, "%.3f"), fmt(st.R.se, "%.3f"), fmt(st.R.min, "%.3f"),
                         fmt(st.R.max, "%.3f"), fmt(st.d.mean, "%.3f"), fmt(st.d.se, "%.3f"), fmt(st.t_end_ms.mean, "%.1f"),
-                        fmt(st.energy_error_max, "%.3g"), fmt(st.wall.mean, "%.1f")});
+                        fmt(st.energy_error_max, "%.3g"), fmt(st.wall.mean, "%.1f"), fmt(st.R_app.mean, "%.3f"),
+                        fmt(st.R_app.se, "%.3f"), fmt(st.V_app.mean, "%.2f"), fmt(st.V_app.se, "%.2f")});
     }
   } else {
     throw SceneError("--table " + table + ": expected runs, scaling, convergence, porosity-poisson or ensemble");

@@ -2,7 +2,8 @@
 // sampled as 3d columns and as rz rings gives the same rim; a quarter of the 3d target gives the
 // full target's profile; loose grains resting here and there on the ejecta blanket (one in a
 // few dozen columns of a bin, from just outside the crest) do not move the rim, as they did when
-// a 3d bin's surface was the highest of its columns.
+// a 3d bin's surface was the highest of its columns. The apparent crater (radius and volume
+// below the pre-impact level) of columns and of rings is that of the surface sampled.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -116,4 +117,50 @@ TEST(CraterProfile, AFlatTargetsSettlingBumpIsNoRim) {
     EXPECT_EQ(m.found, bump > 1e-6) << "bump " << bump;
     EXPECT_NEAR(m.rim_height, bump, 1e-12);
   }
+}
+
+namespace {
+/// The apparent crater of surface(): the radius where it first rises to 0, and the volume below 0
+/// inside it, by bisection and a fine midpoint rule.
+void exactApparentCrater(double& radius, double& volume) {
+  double lo = 0.0, hi = 0.036;
+  for (int k = 0; k < 200; ++k) (surface(0.5 * (lo + hi)) < 0 ? lo : hi) = 0.5 * (lo + hi);
+  radius = lo;
+  volume = 0.0;
+  const int n = 200000;
+  for (int k = 0; k < n; ++k) {
+    const double r = (k + 0.5) * radius / n;
+    volume -= 2.0 * M_PI * r * surface(r) * radius / n;
+  }
+}
+}  // namespace
+
+TEST(CraterProfile, ApparentCraterOfColumnsAndRingsMatchesTheSurface) {
+  double R0 = 0.0, V0 = 0.0;
+  exactApparentCrater(R0, V0);
+  const CraterMetrics full = measure(Sampling::Full3d, false), rings = measure(Sampling::Rings, false);
+  std::printf("apparent radius exact %.5g m, 3d %.5g m, rz %.5g m; volume exact %.5g m^3, 3d %.5g, rz %.5g\n", R0,
+              full.apparent_radius, rings.apparent_radius, V0, full.apparent_volume, rings.apparent_volume);
+  ASSERT_TRUE(full.apparent_found && rings.apparent_found);
+  // The level crossing interpolated between bin centres: well inside a bin of the surface's.
+  EXPECT_NEAR(rings.apparent_radius, R0, 0.1 * kH);
+  EXPECT_NEAR(full.apparent_radius, R0, 0.1 * kH);
+  // Rings: a midpoint rule over h-wide bins (here 12 across the cavity) up to the last bin
+  // centre below the level; measured -0.1%. Columns: a bin's median column lies further out
+  // than the bin centre (the columns of a bin grow in number with r), where this bowl is
+  // shallower; most in the central bins, whose columns sit at 0.7-1.6 h against centres at
+  // 0.5-1.5 h. Measured -2.0%.
+  EXPECT_NEAR(rings.apparent_volume, V0, 0.01 * V0);
+  EXPECT_NEAR(full.apparent_volume, V0, 0.03 * V0);
+  EXPECT_LT(full.apparent_volume, V0);  // the bias has that sign
+  // A flat target has no cavity, a nanometre dip at its centre none either.
+  Particles flat, dipped;
+  const int n = int(kR / kH);
+  for (int i = 0; i < n; ++i) {
+    addColumn(flat, (i + 0.5) * kH, 0.0, 0.0);
+    addColumn(dipped, (i + 0.5) * kH, 0.0, i == 0 ? -6e-9 : 0.0);
+  }
+  const std::vector<int> nb(flat.size(), 100);
+  EXPECT_FALSE(measureCrater(surfaceProfile(flat, nb, options(true)), surfaceProfile(flat, nb, options(true))).apparent_found);
+  EXPECT_FALSE(measureCrater(surfaceProfile(flat, nb, options(true)), surfaceProfile(dipped, nb, options(true))).apparent_found);
 }

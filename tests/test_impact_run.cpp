@@ -32,6 +32,15 @@ void expectQuickImpact(const std::string& scene) {
   const double R = r["crater"]["rim_radius_m"].get<double>();
   EXPECT_GT(R, 0.01);   // a crater wider than the projectile ...
   EXPECT_LT(R, 0.05);   // ... and inside the container
+  // The apparent crater (the cavity below the pre-impact level) lies inside the rim crest, and
+  // its volume is that of a cavity of its radius no deeper than d_c: between 0 and pi R^2 d_c.
+  ASSERT_TRUE(r["crater"]["apparent_found"].get<bool>());
+  const double Ra = r["crater"]["apparent_radius_m"].get<double>(), Va = r["crater"]["apparent_volume_m3"].get<double>();
+  std::printf("%s: apparent radius %.4g m, volume %.4g m^3\n", scene.c_str(), Ra, Va);
+  EXPECT_GT(Ra, 0.005);
+  EXPECT_LT(Ra, R);
+  EXPECT_GT(Va, 0.0);
+  EXPECT_LT(Va, M_PI * Ra * Ra * r["crater"]["depth_m"].get<double>());
   for (const char* f : {"steps", "wall_s", "particles", "energy_error"}) EXPECT_TRUE(r["run"].contains(f)) << f;
   // energy.csv: finite rows, total column consistent.
   std::ifstream e(out / "energy.csv");
@@ -133,6 +142,7 @@ TEST(AutoEnd, StopsWhenNothingChangesAndSaysWhy) {
   // Its history holds every check up to the stop, none with a rim: the highest bump of a flat
   // target is the settling's round-off (nanometres), no crater rim.
   EXPECT_FALSE(r["crater"]["rim_found"].get<bool>());
+  EXPECT_FALSE(r["crater"]["apparent_found"].get<bool>());
   std::ifstream hc(dir / "out" / "crater_history.csv");
   std::string line;
   std::getline(hc, line);

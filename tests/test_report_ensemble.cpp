@@ -69,6 +69,20 @@ TEST(ReportEnsemble, PoolsTheMembersOfEachPoint) {
   EXPECT_EQ(m[0][column("members")], "3");
   EXPECT_EQ(m[0][column("rim_found")], "2");
   EXPECT_EQ(m[0][column("R_rim_mean_cm")], "4.500");
+  // The apparent crater, over the members that have one: none here, so the columns are empty.
+  EXPECT_EQ(r[0][column("V_app_mean_cm3")], "");
+  std::vector<PointData> with_app = pts;
+  for (size_t i : {0, 1}) {  // a0, a1: 30 and 40 cm^3 at 3.0 and 3.2 cm; a2 has none
+    with_app[i].result["crater"]["apparent_found"] = true;
+    with_app[i].result["crater"]["apparent_radius_m"] = 0.030 + 0.002 * double(i);
+    with_app[i].result["crater"]["apparent_volume_m3"] = (30.0 + 10.0 * double(i)) * 1e-6;
+  }
+  const auto a = rows(with_app);
+  EXPECT_EQ(a[0][column("R_app_mean_cm")], "3.100");
+  EXPECT_EQ(a[0][column("R_app_se_cm")], "0.100");
+  EXPECT_EQ(a[0][column("V_app_mean_cm3")], "35.00");
+  EXPECT_EQ(a[0][column("V_app_se_cm3")], "5.00");
+  EXPECT_EQ(a[0][column("R_rim_mean_cm")], "5.000");  // the rim still over all three
   // Points whose fields are all in their block's set are labelled by the run.
   EXPECT_NE(r[0][column("point")].find("rz"), std::string::npos) << r[0][column("point")];
 }

@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""The apparent crater (the cavity below the pre-impact level: its radius and volume) of every
+run in a study's work folder, pooled by geometry: mean +- standard error.
+
+The engine records it in result.json (crater.apparent_radius_m, crater.apparent_volume_m3, from
+crater_profile.cpp). For runs made before it did, this recomputes it from their profile.csv the
+same way (bins without a surface interpolated, the level crossing interpolated between bin
+centres, 2 pi r dr (level - z) summed inside it); where result.json has it, the two are checked
+against each other. Also the largest rise of the gravitational energy (energy.csv, x 4 for a 3d
+quarter: the full target's), the work done lifting the ejecta and the rim.
+
+Usage: /usr/bin/python3 bench/apparent_crater.py studies/rz_vs_3d_ensemble/points
+"""
+import csv, json, math, os, statistics, sys
+
+
+def apparent(rows):
+    r = [float(x["r_m"]) for x in rows]
+    z = [float(x["z_surface_m"]) for x in rows]
+    zi = [float(x["z_initial_m"]) for x in rows]
+    level = statistics.mean(v for v in zi if not math.isnan(v))
+    n, bin_ = len(z), r[1] - r[0]
+    fill = list(z)
+    for b in range(n):
+        if not math.isnan(fill[b]):
+            continue
+        lo, hi = b, b
+        while lo > 0 and math.isnan(z[lo]):
+            lo -= 1
+        while hi + 1 < n and math.isnan(z[hi]):
+            hi += 1
+        l, u = not math.isnan(z[lo]), not math.isnan(z[hi])
+        if l and u:
+            fill[b] = z[lo] + (z[hi] - z[lo]) * (b - lo) / (hi - lo)
+        elif l or u:
+            fill[b] = z[lo] if l else z[hi]
+    if math.isnan(fill[0]) or fill[0] >= level:
+        return None
+    vol = deepest = 0.0
+    for b in range(n):
+        if math.isnan(fill[b]):
+            return None
+        if fill[b] >= level:
+            if deepest <= 0.25 * bin_:
+                return None
+            f = (level - fill[b - 1]) / (fill[b] - fill[b - 1])
+            return r[b - 1] + f * (r[b] - r[b - 1]), vol
+        vol += 2 * math.pi * r[b] * bin_ * (level - fill[b])
+        deepest = max(deepest, level - fill[b])
+    return None
+
+
+def mean_se(v):
+    m = statistics.mean(v)
+    return m, (statistics.stdev(v) / math.sqrt(len(v)) if len(v) > 1 else float("nan"))
+
+
+def main(points):
+    by = {}
+    for d in sorted(os.listdir(points)):
+        p = os.path.join(points, d)
+        if not os.path.exists(os.path.join(p, "result.json")):
+            continue
+        res = json.load(open(os.path.join(p, "result.json")))
+        scene = res["scene"]
+        g = scene.get("geometry", "3d")
+        if g == "3d" and scene.get("symmetry", {}).get("x") and scene.get("symmetry", {}).get("y"):
+            g = "3d/4"
+        a = apparent(list(csv.DictReader(open(os.path.join(p, "profile.csv")))))
+        c = res["crater"]
+        if "apparent_radius_m" in c and a is not None:
+            assert abs(c["apparent_radius_m"] - a[0]) < 1e-9 and abs(c["apparent_volume_m3"] - a[1]) < 1e-12, d
+        e = list(csv.DictReader(open(os.path.join(p, "energy.csv"))))
+        f = 4.0 if g == "3d/4" else 1.0
+        g0 = float(e[0]["gravitational_J"])
+        lift = f * max(float(x["gravitational_J"]) - g0 for x in e)
+        s = by.setdefault(g, {"R_rim": [], "R_app": [], "V_app": [], "lift": []})
+        if c["rim_found"]:
+            s["R_rim"].append(100 * c["rim_radius_m"])
+        if a is not None:
+            s["R_app"].append(100 * a[0])
+            s["V_app"].append(1e6 * a[1])
+        s["lift"].append(1e3 * lift)
+    print("| geometry | runs | R_rim (cm) | apparent radius (cm) | apparent volume (cm^3) | largest lift of the gravitational energy (mJ) |")
+    print("|---|---|---|---|---|---|")
+    for g, s in by.items():
+        cells = ["%.3f +- %.3f" % mean_se(s[k]) if s[k] else "" for k in ("R_rim", "R_app")]
+        cells += ["%.1f +- %.1f" % mean_se(s["V_app"]) if s["V_app"] else "", "%.2f +- %.2f" % mean_se(s["lift"])]
+        print("| %s | %d | %s |" % (g, len(s["lift"]), " | ".join(cells)))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else "studies/rz_vs_3d_ensemble/points")
