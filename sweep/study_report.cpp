@@ -300,16 +300,20 @@ std::string convergenceAxis(const std::vector<PointData>& pts, const std::string
 Table reportTable(const std::string& table, const std::vector<PointData>& pts, const std::string& axis) {
   Table t;
   if (table == "runs") {
-    t.header = {"run", "geometry", "material", "v_imp_m_s", "R_rim_cm", "d_c_cm", "alpha", "B", "alpha_peak",
-                "core_P_over_P0", "particles", "wall_s"};
-    for (const auto& p : pts)
+    t.header = {"run", "geometry", "material", "v_imp_m_s", "R_rim_cm", "d_c_cm", "R_app_cm", "V_app_cm3", "alpha",
+                "B", "alpha_peak", "core_P_over_P0", "particles", "wall_s"};
+    for (const auto& p : pts) {
+      const bool apparent = p.metric("crater.apparent_found", 0) != 0;  // absent in results before it
       t.rows.push_back({p.id.substr(0, 8), geometryOf(p), materialOf(p),
                         p.scene["projectile"].is_null() ? "" : fmt(p.scene["projectile"]["speed"].get<double>()),
                         fmt(100 * p.metric("crater.rim_radius_m"), "%.3f"), fmt(100 * p.metric("crater.depth_m"), "%.3f"),
+                        apparent ? fmt(100 * p.metric("crater.apparent_radius_m"), "%.3f") : "",
+                        apparent ? fmt(1e6 * p.metric("crater.apparent_volume_m3"), "%.2f") : "",
                         fmt(p.metric("diagnostics.attenuation.alpha"), "%.3f"), fmt(p.metric("diagnostics.attenuation.B"), "%.3f"),
                         fmt(p.metric("diagnostics.peak_pressure.alpha"), "%.3f"),
                         fmt(p.metric("diagnostics.core_pressure.peak_over_P0"), "%.4g"), fmt(p.metric("run.particles"), "%.0f"),
                         fmt(p.metric("run.wall_s"), "%.1f")});
+    }
   } else if (table == "scaling") {
     t.header = {"material", "points", "a", "a_experiment", "mu", "b", "mu/(3(2+mu))", "C0", "C0_at_a_experiment",
                 "A_core", "beta_core"};

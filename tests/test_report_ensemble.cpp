@@ -1,5 +1,6 @@
 // Unit and behaviour: `sweep report --table ensemble` pools each point's replicate members
-// (study "replicates") into one row: their number, mean, spread and standard error.
+// (study "replicates") into one row: their number, mean, spread and standard error; the runs
+// table shows the apparent crater where a result has it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -161,4 +162,20 @@ TEST(ReportEnsemble, ASweptStudyWithReplicatesReportsOneRowPerPoint) {
   EXPECT_NE(res.output.find("target.porosity,replicate,status"), std::string::npos) << res.output;
   EXPECT_EQ(std::count(res.output.begin(), res.output.end(), '\n'), 7) << res.output;
   fs::remove_all(d);
+}
+
+TEST(ReportRuns, ShowsTheApparentCraterWhereTheResultHasIt) {
+  std::vector<PointData> pts = {member("a0", "", 0, "rz", 4.0, 10), member("b0", "", 0, "3d", 5.0, 100)};
+  pts[0].result["crater"]["apparent_found"] = true;
+  pts[0].result["crater"]["apparent_radius_m"] = 0.0385;
+  pts[0].result["crater"]["apparent_volume_m3"] = 34.9e-6;
+  const Table t = reportTable("runs", pts);
+  auto col = [&](const std::string& n) { return size_t(std::find(t.header.begin(), t.header.end(), n) - t.header.begin()); };
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0][col("R_rim_cm")], "4.000");
+  EXPECT_EQ(t.rows[0][col("R_app_cm")], "3.850");
+  EXPECT_EQ(t.rows[0][col("V_app_cm3")], "34.90");
+  // A result written before the engine recorded it (or a target without a cavity): empty.
+  EXPECT_EQ(t.rows[1][col("R_app_cm")], "");
+  EXPECT_EQ(t.rows[1][col("V_app_cm3")], "");
 }
