@@ -102,6 +102,7 @@ std::string materialOf(const PointData& p) { return p.scene["target"]["material"
 
 struct MaterialSeries {
   std::vector<double> pi2, piR, pi4, v, core, cs0;
+  std::vector<double> piR_app;  ///< pi_R of the apparent radius (crater_profile.hpp); NaN where absent
   std::vector<bool> target_ok;  ///< target radius >= 1.5 R_rim (MODEL.md 8): the wall did not shrink it
   std::vector<std::string> ids;
 };
@@ -153,6 +154,9 @@ std::map<std::string, MaterialSeries> piSeries(const std::vector<PointData>& pts
     auto& s = out[materialOf(p)];
     s.pi2.push_back(g.pi_2);
     s.piR.push_back(g.pi_R);
+    // pi_R scales as R (pi_R = R (rho_t / m_p)^(1/3)), so the apparent radius's is pi_R R_app / R.
+    s.piR_app.push_back(p.metric("crater.apparent_found", 0) != 0 ? g.pi_R * p.metric("crater.apparent_radius_m") / R
+                                                                  : NAN);
     s.pi4.push_back(g.pi_4);
     s.v.push_back(v);
     s.core.push_back(p.metric("diagnostics.core_pressure.peak_over_P0"));
@@ -316,7 +320,7 @@ Table reportTable(const std::string& table, const std::vector<PointData>& pts, c
     }
   } else if (table == "scaling") {
     t.header = {"material", "points", "a", "a_experiment", "mu", "b", "mu/(3(2+mu))", "C0", "C0_at_a_experiment",
-                "A_core", "beta_core"};
+                "A_core", "beta_core", "a_apparent"};
     for (const auto& [mat, s] : piSeries(pts)) {
       if (distinctSpeeds(s.v) < 2) {
         t.rows.push_back({mat, std::to_string(s.v.size()), "(needs 2+ speeds)", fmt(experimentalA(mat), "%.2f")});
@@ -346,9 +350,19 @@ Table reportTable(const std::string& table, const std::vector<PointData>& pts, c
       if (std::isfinite(experimentalA(mat)) && !p2.empty())
         c0_exp = fmt(analysis::C0AtExponent(p2, pR, pi4, experimentalA(mat)), "%.3f") + " (" +
                  std::to_string(p2.size()) + " of " + std::to_string(s.v.size()) + ")";
+      // The same fit to the apparent radius: an integral of the profile, it does not jump by a bin
+      // with the rim crest, so it scatters less between runs (docs/validation.md, rz vs 3d).
+      std::string a_app = "";
+      std::vector<double> p2a, pRa, va;
+      for (size_t i = 0; i < s.v.size(); ++i)
+        if (std::isfinite(s.piR_app[i])) { p2a.push_back(s.pi2[i]); pRa.push_back(s.piR_app[i]); va.push_back(s.v[i]); }
+      if (distinctSpeeds(va) >= 2) {
+        const auto fa = analysis::fitPowerLaw(p2a, pRa);
+        a_app = pm(fa.exponent, fa.se_exponent) + " (" + std::to_string(p2a.size()) + ")";
+      }
       t.rows.push_back({mat, std::to_string(f.n), pm(f.a, f.se_a), fmt(experimentalA(mat), "%.2f"), pm(f.mu, f.se_mu),
                         pm(f.b, f.se_b, "%.4f"), fmt(f.mu / (3 * (2 + f.mu)), "%.4f"),
-                        fmt(f.C0, "%.4g") + " (±" + fmt(f.se_log10_C0, "%.2f") + " dex)", c0_exp, A, beta});
+                        fmt(f.C0, "%.4g") + " (±" + fmt(f.se_log10_C0, "%.2f") + " dex)", c0_exp, A, beta, a_app});
     }
   } else if (table == "convergence") {
     const std::string ax = convergenceAxis(pts, axis);

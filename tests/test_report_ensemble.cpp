@@ -1,6 +1,6 @@
 // Unit and behaviour: `sweep report --table ensemble` pools each point's replicate members
 // (study "replicates") into one row: their number, mean, spread and standard error; the runs
-// table shows the apparent crater where a result has it.
+// table shows the apparent crater where a result has it, and the scaling table fits it too.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -178,4 +178,32 @@ TEST(ReportRuns, ShowsTheApparentCraterWhereTheResultHasIt) {
   // A result written before the engine recorded it (or a target without a cavity): empty.
   EXPECT_EQ(t.rows[1][col("R_app_cm")], "");
   EXPECT_EQ(t.rows[1][col("V_app_cm3")], "");
+}
+
+TEST(ReportScaling, FitsTheApparentRadiusToo) {
+  // Three speeds whose apparent radius grows as v^0.4, i.e. pi_R ~ pi_2^-0.2 (pi_2 = g r_p / v^2),
+  // while the rim scatters: a_apparent is -0.200 exactly. A point without an apparent crater is
+  // left out of that fit (4 points in the rim fit, 3 in the apparent one).
+  std::vector<PointData> pts;
+  const double speeds[] = {100.0, 200.0, 300.0, 300.0};
+  const double rims[] = {4.0, 6.5, 6.9, 7.4};
+  for (int k = 0; k < 4; ++k) {
+    PointData p = member("s" + std::to_string(k), "", 0, "rz", rims[k], 10);
+    p.scene["gravity"] = 9.8;
+    p.scene["target"] = {{"material", "quartz"}, {"porosity", 0.4}, {"poisson", 0.25}};
+    p.scene["projectile"] = {{"material", "polycarbonate"}, {"radius", 0.005}, {"speed", speeds[k]}};
+    p.result["projectile"] = {{"mass_kg", 9.4e-4}, {"modelled_fraction", 1.0}};
+    if (k < 3) {
+      p.result["crater"]["apparent_found"] = true;
+      p.result["crater"]["apparent_radius_m"] = 0.03 * std::pow(speeds[k] / 100.0, 0.4);
+    }
+    pts.push_back(p);
+  }
+  const Table t = reportTable("scaling", pts);
+  auto col = [&](const std::string& n) { return size_t(std::find(t.header.begin(), t.header.end(), n) - t.header.begin()); };
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0][col("points")], "4");
+  EXPECT_EQ(t.rows[0][col("a_apparent")].substr(0, 6), "-0.200") << t.rows[0][col("a_apparent")];
+  EXPECT_NE(t.rows[0][col("a_apparent")].find("(3)"), std::string::npos) << t.rows[0][col("a_apparent")];
+  EXPECT_NE(t.rows[0][col("a")].substr(0, 6), "-0.200");  // the rims do not follow that law
 }
