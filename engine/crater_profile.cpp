@@ -59,6 +59,41 @@ std::vector<SurfaceColumn> surfaceColumns(const Particles& P, const std::vector<
   return out;
 }
 
+/// The apparent crater of a profile about `level` (CraterMetrics). Bins without a grounded
+/// particle inside the cavity (a column of the central jet still in flight) take the height
+/// interpolated between their finite neighbours.
+void measureApparentCrater(const SurfaceProfile& fin, double level, CraterMetrics& m) {
+  const size_t n = fin.z.size();
+  std::vector<double> z = fin.z;
+  for (size_t b = 0; b < n; ++b) {
+    if (std::isfinite(z[b])) continue;
+    size_t lo = b, hi = b;
+    while (lo > 0 && !std::isfinite(fin.z[lo])) --lo;
+    while (hi + 1 < n && !std::isfinite(fin.z[hi])) ++hi;
+    const bool l = std::isfinite(fin.z[lo]), u = std::isfinite(fin.z[hi]);
+    if (l && u) z[b] = fin.z[lo] + (fin.z[hi] - fin.z[lo]) * double(b - lo) / double(hi - lo);
+    else if (l || u) z[b] = l ? fin.z[lo] : fin.z[hi];
+  }
+  if (n == 0 || !std::isfinite(z[0]) || z[0] >= level) return;
+  double volume = 0.0, deepest = 0.0;
+  for (size_t b = 0; b < n; ++b) {
+    if (!std::isfinite(z[b])) return;
+    if (z[b] >= level) {
+      // A cavity is deeper than the quarter bin the undisturbed surface settles within (the
+      // "interior" of the rim search below); an unstruck target's nanometre dips are none.
+      if (deepest <= 0.25 * fin.bin) return;
+      // The level crossing between the bin centres b - 1 and b, linear in between.
+      const double f = (level - z[b - 1]) / (z[b] - z[b - 1]);
+      m.apparent_radius = fin.r[b - 1] + f * (fin.r[b] - fin.r[b - 1]);
+      m.apparent_volume = volume;
+      m.apparent_found = true;
+      return;
+    }
+    volume += 2.0 * M_PI * fin.r[b] * fin.bin * (level - z[b]);
+    deepest = std::max(deepest, level - z[b]);
+  }
+}
+
 }  // namespace
 
 SurfaceProfile surfaceProfile(const Particles& P, const std::vector<int>& neighbours, const ProfileOptions& o) {
@@ -123,45 +158,6 @@ CraterPlanform measurePlanform(const Particles& P, const std::vector<int>& neigh
   pf.crossrange = mirror_y ? 2.0 * (ymax + 0.5 * o.bin) : (ymax - ymin) + o.bin;
   return pf;
 }
-
-namespace {
-
-/// The apparent crater of a profile about `level` (CraterMetrics). Bins without a grounded
-/// particle inside the cavity (a column of the central jet still in flight) take the height
-/// interpolated between their finite neighbours.
-void measureApparentCrater(const SurfaceProfile& fin, double level, CraterMetrics& m) {
-  const size_t n = fin.z.size();
-  std::vector<double> z = fin.z;
-  for (size_t b = 0; b < n; ++b) {
-    if (std::isfinite(z[b])) continue;
-    size_t lo = b, hi = b;
-    while (lo > 0 && !std::isfinite(fin.z[lo])) --lo;
-    while (hi + 1 < n && !std::isfinite(fin.z[hi])) ++hi;
-    const bool l = std::isfinite(fin.z[lo]), u = std::isfinite(fin.z[hi]);
-    if (l && u) z[b] = fin.z[lo] + (fin.z[hi] - fin.z[lo]) * double(b - lo) / double(hi - lo);
-    else if (l || u) z[b] = l ? fin.z[lo] : fin.z[hi];
-  }
-  if (n == 0 || !std::isfinite(z[0]) || z[0] >= level) return;
-  double volume = 0.0, deepest = 0.0;
-  for (size_t b = 0; b < n; ++b) {
-    if (!std::isfinite(z[b])) return;
-    if (z[b] >= level) {
-      // A cavity is deeper than the quarter bin the undisturbed surface settles within (the
-      // "interior" of the rim search below); an unstruck target's nanometre dips are none.
-      if (deepest <= 0.25 * fin.bin) return;
-      // The level crossing between the bin centres b - 1 and b, linear in between.
-      const double f = (level - z[b - 1]) / (z[b] - z[b - 1]);
-      m.apparent_radius = fin.r[b - 1] + f * (fin.r[b] - fin.r[b - 1]);
-      m.apparent_volume = volume;
-      m.apparent_found = true;
-      return;
-    }
-    volume += 2.0 * M_PI * fin.r[b] * fin.bin * (level - z[b]);
-    deepest = std::max(deepest, level - z[b]);
-  }
-}
-
-}  // namespace
 
 CraterMetrics measureCrater(const SurfaceProfile& initial, const SurfaceProfile& fin) {
   CraterMetrics m;
