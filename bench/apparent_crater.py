@@ -9,7 +9,10 @@ centres, 2 pi r dr (level - z) summed inside it); where result.json has it, the 
 against each other. Also the largest rise of the gravitational energy (energy.csv, x 4 for a 3d
 quarter: the full target's), the work done lifting the ejecta and the rim.
 
-Usage: /usr/bin/python3 bench/apparent_crater.py studies/rz_vs_3d_ensemble/points
+With --profile, also the mean surface profile of each geometry: per radial bin, the mean over
+the runs of the surface height above the pre-impact level (cm).
+
+Usage: /usr/bin/python3 bench/apparent_crater.py studies/rz_vs_3d_ensemble/points [--profile]
 """
 import csv, json, math, os, statistics, sys
 
@@ -55,7 +58,7 @@ def mean_se(v):
     return m, (statistics.stdev(v) / math.sqrt(len(v)) if len(v) > 1 else float("nan"))
 
 
-def main(points):
+def main(points, profile=False):
     by = {}
     for d in sorted(os.listdir(points)):
         p = os.path.join(points, d)
@@ -66,7 +69,8 @@ def main(points):
         g = scene.get("geometry", "3d")
         if g == "3d" and scene.get("symmetry", {}).get("x") and scene.get("symmetry", {}).get("y"):
             g = "3d/4"
-        a = apparent(list(csv.DictReader(open(os.path.join(p, "profile.csv")))))
+        rows = list(csv.DictReader(open(os.path.join(p, "profile.csv"))))
+        a = apparent(rows)
         c = res["crater"]
         if "apparent_radius_m" in c and a is not None:
             assert abs(c["apparent_radius_m"] - a[0]) < 1e-9 and abs(c["apparent_volume_m3"] - a[1]) < 1e-12, d
@@ -74,7 +78,8 @@ def main(points):
         f = 4.0 if g == "3d/4" else 1.0
         g0 = float(e[0]["gravitational_J"])
         lift = f * max(float(x["gravitational_J"]) - g0 for x in e)
-        s = by.setdefault(g, {"R_rim": [], "R_app": [], "V_app": [], "lift": []})
+        s = by.setdefault(g, {"R_rim": [], "R_app": [], "V_app": [], "lift": [], "rows": []})
+        s["rows"].append(rows)
         if c["rim_found"]:
             s["R_rim"].append(100 * c["rim_radius_m"])
         if a is not None:
@@ -87,7 +92,32 @@ def main(points):
         cells = ["%.3f +- %.3f" % mean_se(s[k]) if s[k] else "" for k in ("R_rim", "R_app")]
         cells += ["%.1f +- %.1f" % mean_se(s["V_app"]) if s["V_app"] else "", "%.2f +- %.2f" % mean_se(s["lift"])]
         print("| %s | %d | %s |" % (g, len(s["lift"]), " | ".join(cells)))
+    if profile:
+        print_mean_profiles(by)
+
+
+def print_mean_profiles(by):
+    """Mean height above the pre-impact level per radial bin (cm), one column per geometry."""
+    names = list(by)
+    n = min(len(rows) for s in by.values() for rows in s["rows"])
+    r = [100 * float(x["r_m"]) for x in next(iter(by.values()))["rows"][0][:n]]
+    mean = {}
+    for g in names:
+        cols = []
+        for b in range(n):
+            v = [float(rows[b]["z_surface_m"]) - statistics.mean(float(x["z_initial_m"]) for x in rows
+                                                                 if not math.isnan(float(x["z_initial_m"])))
+                 for rows in by[g]["rows"]]
+            v = [x for x in v if not math.isnan(x)]
+            cols.append(100 * statistics.mean(v) if v else float("nan"))
+        mean[g] = cols
+    print()
+    print("| r (cm) | " + " | ".join(names) + " |")
+    print("|---" * (len(names) + 1) + "|")
+    for b in range(n):
+        print("| %.2f | " % r[b] + " | ".join("%.2f" % mean[g][b] for g in names) + " |")
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "studies/rz_vs_3d_ensemble/points")
+    args = [a for a in sys.argv[1:] if a != "--profile"]
+    main(args[0] if args else "studies/rz_vs_3d_ensemble/points", "--profile" in sys.argv[1:])
