@@ -17,11 +17,15 @@ Usage: /usr/bin/python3 bench/apparent_crater.py studies/rz_vs_3d_ensemble/point
 import csv, json, math, os, statistics, sys
 
 
+def pre_impact_level(rows):
+    """The pre-impact surface level of a profile: the mean of its bins' initial tops."""
+    return statistics.mean(v for v in (float(x["z_initial_m"]) for x in rows) if not math.isnan(v))
+
+
 def apparent(rows):
     r = [float(x["r_m"]) for x in rows]
     z = [float(x["z_surface_m"]) for x in rows]
-    zi = [float(x["z_initial_m"]) for x in rows]
-    level = statistics.mean(v for v in zi if not math.isnan(v))
+    level = pre_impact_level(rows)
     n, bin_ = len(z), r[1] - r[0]
     fill = list(z)
     for b in range(n):
@@ -103,11 +107,10 @@ def print_mean_profiles(by):
     r = [100 * float(x["r_m"]) for x in next(iter(by.values()))["rows"][0][:n]]
     mean = {}
     for g in names:
+        runs = [(rows, pre_impact_level(rows)) for rows in by[g]["rows"]]
         cols = []
         for b in range(n):
-            v = [float(rows[b]["z_surface_m"]) - statistics.mean(float(x["z_initial_m"]) for x in rows
-                                                                 if not math.isnan(float(x["z_initial_m"])))
-                 for rows in by[g]["rows"]]
+            v = [float(rows[b]["z_surface_m"]) - level for rows, level in runs]
             v = [x for x in v if not math.isnan(x)]
             cols.append(100 * statistics.mean(v) if v else float("nan"))
         mean[g] = cols
