@@ -14,6 +14,9 @@ struct EnergyBudget {
   double gravitational = 0.0;  ///< moving particles, relative to z = 0
   double boundary_work = 0.0;  ///< internal energy taken up by the wall since the start
   double projectile_kinetic = 0.0;  ///< the projectile's part of `kinetic` (what it has not yet given the target)
+  /// The parts of `internal` done by the artificial viscosity and by the deviatoric stress
+  /// (Particles::u_viscous, u_deviatoric); the rest of it is pressure work.
+  double viscous_heat = 0.0, deviatoric_work = 0.0;
   double total() const { return kinetic + internal + gravitational + boundary_work; }
 };
 
@@ -29,6 +32,8 @@ inline EnergyBudget energyBudget(const Particles& P, double g, double t, double 
     e.kinetic += ke;
     if (P.body[i] == kProjectile) e.projectile_kinetic += ke;
     e.internal += m * P.u[i];
+    e.viscous_heat += m * P.u_viscous[i];
+    e.deviatoric_work += m * P.u_deviatoric[i];
     e.gravitational += m * g * P.x[i].z();
   }
   e.boundary_work = wall - wall_internal0;

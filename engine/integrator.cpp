@@ -14,6 +14,8 @@ void Integrator::advance(const Particles& from, const Particles& vel_src, const 
     }
     to.rho[i] = from.rho[i] + dt * r.drho[i];
     to.u[i] = from.u[i] + dt * r.du[i];
+    to.u_viscous[i] = from.u_viscous[i] + dt * r.du_viscous[i];
+    to.u_deviatoric[i] = from.u_deviatoric[i] + dt * r.du_deviatoric[i];
     Mat3 S = from.S[i] + dt * r.dS[i];
     S = 0.5 * (S + S.transpose());
     S -= (S.trace() / 3.0) * Mat3::Identity();

@@ -198,7 +198,7 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
       double A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // sum V_j (v_j - v_i) (x) gradW
       double B[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // sum m_j (v_j - v_i) (x) gradW
       double M[6] = {0, 0, 0, 0, 0, 0};                   // sum V_j gradW (x) (x_j - x_i): xx yy zz xy xz yz
-      double ax = 0, ay = 0, az = 0, du = 0, mu_max = 0, gr = 0;
+      double ax = 0, ay = 0, az = 0, du = 0, du_visc = 0, mu_max = 0, gr = 0;
       const double inv_ri = rz ? 1.0 / std::max(a.x, axis_r) : 1.0;
       const double ri = 1.0 / inv_ri;  // r-z: the regularised radius of i (as the weights see it)
       int count = 0;
@@ -273,6 +273,7 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
           if (!rz) {
             // Energy, pressure and viscosity part (MODEL.md 1).
             du -= 0.5 * mj * (a.pr + b.pr + Pi) * vg;
+            du_visc -= 0.5 * mj * Pi * vg;
           } else {
             // Pressure part: the pairwise counterpart of the momentum sum, m_j r_j (p_i / (rho_i^2
             // r_i) + p_j / (rho_j^2 r_j)) = m_j (w_j p_i / rho_i^2 + p_j / rho_j^2).
@@ -281,8 +282,11 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
             // r, r-weighted in z) per unit ring mass of i, so that the semi-discrete budget closes.
             // It includes the work of the viscous pressure on the hoop strain (the r_i v_r,i -
             // r_j v_r,j), and reduces to the 3d m_j Pi (v_i - v_j) . grad W / 2 for r_i = r_j.
-            if (Pi != 0.0)
-              du += 0.5 * mj * Pi * inv_ri * (gx * (ri * a.vx - rj * b.vx) + 0.5 * (ri + rj) * gz * (a.vz - b.vz));
+            if (Pi != 0.0) {
+              const double q = 0.5 * mj * Pi * inv_ri * (gx * (ri * a.vx - rj * b.vx) + 0.5 * (ri + rj) * gz * (a.vz - b.vz));
+              du += q;
+              du_visc += q;
+            }
           }
         }
       }
@@ -338,6 +342,9 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
         for (int y = 0; y < 3; ++y) sB += S(x, y) * B[x][y];
       out.du[i] = du + sB / (rho * rho) +
                   (rz ? (S(1, 1) - eos_.p[i]) / rho * hoop * hoop_scale : 0.0);
+      // Its viscous and deviatoric parts, for the energy partition (diagnostics only).
+      out.du_viscous[i] = du_visc;
+      out.du_deviatoric[i] = sB / (rho * rho) + (rz ? S(1, 1) / rho * hoop * hoop_scale : 0.0);
 
       Vec3 acc(ax, ay, az);
       // r-z hoop term -sigma_tt / (rho r), scaled by the same discrete grad(eta) / rho that the

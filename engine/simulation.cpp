@@ -90,6 +90,8 @@ void Simulation::prepareTarget() {
   for (size_t i = 0; i < P_.size(); ++i) {
     P_.v[i].setZero();
     P_.u[i] = 0.0;
+    P_.u_viscous[i] = 0.0;
+    P_.u_deviatoric[i] = 0.0;
   }
   Rates r;
   ev_.evaluate(P_, r);
@@ -222,7 +224,8 @@ void Simulation::saveCheckpoint(const std::string& file) const {
   w.put(energy_);
   w.put(history_);
   w.put(initial_profile_.bin); w.put(initial_profile_.r); w.put(initial_profile_.z);
-  w.put(P_.x); w.put(P_.v); w.put(P_.rho); w.put(P_.u); w.put(P_.S); w.put(P_.mass);
+  w.put(P_.x); w.put(P_.v); w.put(P_.rho); w.put(P_.u); w.put(P_.u_viscous); w.put(P_.u_deviatoric); w.put(P_.S);
+  w.put(P_.mass);
   w.put(P_.material); w.put(P_.fixed); w.put(P_.body); w.put(P_.id);
   diag_.save(w);
   w.put(uint64_t(0x454e44434b50ULL));  // end marker
@@ -248,7 +251,8 @@ bool Simulation::loadCheckpoint(const std::string& file) {
   r.get(history_);
   r.get(initial_profile_.bin); r.get(initial_profile_.r); r.get(initial_profile_.z);
   Particles P;
-  r.get(P.x); r.get(P.v); r.get(P.rho); r.get(P.u); r.get(P.S); r.get(P.mass);
+  r.get(P.x); r.get(P.v); r.get(P.rho); r.get(P.u); r.get(P.u_viscous); r.get(P.u_deviatoric); r.get(P.S);
+  r.get(P.mass);
   r.get(P.material); r.get(P.fixed); r.get(P.body); r.get(P.id);
   ImpactDiagnostics diag = diag_;
   diag.load(r);
@@ -346,10 +350,11 @@ nlohmann::json Simulation::run(const RunOptions& o) {
   writeFileAtomic((std::filesystem::path(o.out_dir) / "profile.csv").string(), prof.str());
   std::ostringstream en;
   en.precision(12);
-  en << "t_s,kinetic_J,internal_J,gravitational_J,boundary_work_J,total_J,projectile_kinetic_J\n";
+  en << "t_s,kinetic_J,internal_J,gravitational_J,boundary_work_J,total_J,projectile_kinetic_J,viscous_heat_J,"
+        "deviatoric_work_J\n";
   for (const auto& e : energy_)
     en << e.t << ',' << e.kinetic << ',' << e.internal << ',' << e.gravitational << ',' << e.boundary_work << ','
-       << e.total() << ',' << e.projectile_kinetic << '\n';
+       << e.total() << ',' << e.projectile_kinetic << ',' << e.viscous_heat << ',' << e.deviatoric_work << '\n';
   writeFileAtomic((std::filesystem::path(o.out_dir) / "energy.csv").string(), en.str());
 
   // The crater as it formed: R_rim, d_c and the target's kinetic energy every end_time / 100

@@ -34,6 +34,8 @@ void writeVtu(const std::string& file, const Particles& P, const EosState& eos, 
   scalar("pressure", [&](size_t i) { return i < eos.p.size() ? eos.p[i] : 0.0; });
   scalar("sqrtJ2", [&](size_t i) { return std::sqrt(0.5 * P.S[i].cwiseProduct(P.S[i]).sum()); });
   scalar("internal_energy", [&](size_t i) { return P.u[i]; });
+  scalar("viscous_heat", [&](size_t i) { return P.u_viscous[i]; });      // the parts of internal_energy
+  scalar("deviatoric_work", [&](size_t i) { return P.u_deviatoric[i]; });
   scalar("body", [&](size_t i) { return double(P.body[i]); });
   scalar("fixed", [&](size_t i) { return double(P.fixed[i]); });
   o << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";

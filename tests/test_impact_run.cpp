@@ -46,19 +46,38 @@ void expectQuickImpact(const std::string& scene) {
   std::ifstream e(out / "energy.csv");
   std::string line;
   std::getline(e, line);
-  EXPECT_EQ(line, "t_s,kinetic_J,internal_J,gravitational_J,boundary_work_J,total_J,projectile_kinetic_J");
+  EXPECT_EQ(line,
+            "t_s,kinetic_J,internal_J,gravitational_J,boundary_work_J,total_J,projectile_kinetic_J,viscous_heat_J,"
+            "deviatoric_work_J");
   int rows = 0;
+  const bool rz = scene.find("_rz") != std::string::npos;
+  double viscous_before = 0.0, viscous_final = 0.0, internal_final = 0.0;
   while (std::getline(e, line)) {
-    double v[7];
-    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf", v, v + 1, v + 2, v + 3, v + 4, v + 5, v + 6), 7);
+    double v[9];
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", v, v + 1, v + 2, v + 3, v + 4, v + 5,
+                          v + 6, v + 7, v + 8),
+              9);
     for (double x : v) EXPECT_TRUE(std::isfinite(x));
     EXPECT_NEAR(v[1] + v[2] + v[3] + v[4], v[5], 1e-9 * std::abs(v[5]) + 1e-12);
     // The projectile's kinetic energy is part of the kinetic total.
     EXPECT_GE(v[6], 0.0);
     EXPECT_LE(v[6], v[1] * (1.0 + 1e-12));
+    // In 3d every particle's viscous heating is >= 0 (test_energy_partition), so the sum only grows.
+    if (!rz) {
+      EXPECT_GE(v[7], viscous_before);
+    }
+    viscous_before = v[7];
+    viscous_final = v[7];
+    internal_final = v[2];
     ++rows;
   }
   EXPECT_GT(rows, 100);
+  // By the end (5 ms) the impact energy is mostly internal energy. The artificial viscosity's part
+  // of it is neither all nor none: 0.66 (3d) and 0.54 (rz) at h = r_p; the rest is the
+  // deviatoric and pressure work.
+  std::printf("%s: viscous heat %.3g J of internal energy %.3g J\n", scene.c_str(), viscous_final, internal_final);
+  EXPECT_GT(viscous_final, 0.1 * internal_final);
+  EXPECT_LT(viscous_final, 0.9 * internal_final);
   EXPECT_TRUE(std::filesystem::exists(out / "profile.csv"));
 
   // crater_history.csv: a check every end_time / 100 (here without the automatic end), in time
