@@ -96,6 +96,8 @@ void expectThreadIndependent(Run run) {
   EXPECT_EQ(std::memcmp(a.v.data(), b.v.data(), a.size() * sizeof(Vec3)), 0);
   EXPECT_EQ(std::memcmp(a.rho.data(), b.rho.data(), a.size() * sizeof(double)), 0);
   EXPECT_EQ(std::memcmp(a.u.data(), b.u.data(), a.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(a.u_viscous.data(), b.u_viscous.data(), a.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(a.u_deviatoric.data(), b.u_deviatoric.data(), a.size() * sizeof(double)), 0);
   EXPECT_EQ(std::memcmp(a.S.data(), b.S.data(), a.size() * sizeof(Mat3)), 0);
 }
 }  // namespace
