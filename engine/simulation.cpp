@@ -421,6 +421,14 @@ nlohmann::json Simulation::run(const RunOptions& o) {
                 {"max_target_speed_m_s", watch_.max_speed_target},
                 {"threads", omp_get_max_threads()},
                 {"particle_steps_per_s", wall > settle_wall ? double(P_.size()) * steps_ / (wall - settle_wall) : 0.0}};
+  // Where the impact energy is at the end (energy.csv's last row, as fractions of the impact
+  // energy): the internal energy and its viscous and deviatoric parts (the rest is pressure work).
+  const EnergyBudget& last = energy_.back();
+  const double e_imp = impact_energy_ > 0.0 ? impact_energy_ : 1.0;
+  res["energy"] = {{"kinetic_fraction", last.kinetic / e_imp},
+                   {"internal_fraction", last.internal / e_imp},
+                   {"viscous_heat_fraction", last.viscous_heat / e_imp},
+                   {"deviatoric_work_fraction", last.deviatoric_work / e_imp}};
   res["diagnostics"] = diag_.finish(cm, out.string());
   writeFileAtomic((out / "result.json").string(), res.dump(2) + "\n");
   std::filesystem::remove(ckpt);  // the result is final; the checkpoint is no longer needed

@@ -217,8 +217,9 @@ int showResults(const std::string& file, const ViewOptions& o) {
   for (const auto& a : axes) t.header.push_back(a);
   const std::vector<std::pair<std::string, std::string>> metrics = {
       {"R_rim_m", "crater.rim_radius_m"},       {"d_c_m", "crater.depth_m"},
-      {"energy_error", "run.energy_error"},     {"particles", "run.particles"},
-      {"steps", "run.steps"},                   {"wall_s", "run.wall_s"}};
+      {"energy_error", "run.energy_error"},     {"viscous_heat", "energy.viscous_heat_fraction"},
+      {"particles", "run.particles"},           {"steps", "run.steps"},
+      {"wall_s", "run.wall_s"}};
   t.header.push_back("status");
   for (const auto& m : metrics) t.header.push_back(m.first);
   db::Statement q = s.db->prepare("SELECT value FROM metrics WHERE point_id = ?1 AND name = ?2");

@@ -78,6 +78,14 @@ void expectQuickImpact(const std::string& scene) {
   std::printf("%s: viscous heat %.3g J of internal energy %.3g J\n", scene.c_str(), viscous_final, internal_final);
   EXPECT_GT(viscous_final, 0.1 * internal_final);
   EXPECT_LT(viscous_final, 0.9 * internal_final);
+  // result.json's energy section is energy.csv's last row over the impact energy.
+  const auto& ef = r["energy"];
+  EXPECT_NEAR(ef["viscous_heat_fraction"].get<double>() / ef["internal_fraction"].get<double>(),
+              viscous_final / internal_final, 1e-9);
+  EXPECT_GT(ef["internal_fraction"].get<double>(), 0.5);  // most of the impact is heat and strain by 5 ms
+  // With the budget closed to 2%, kinetic and internal energy hold no more than the impact energy
+  // and the little that gravity has released in 5 ms.
+  EXPECT_LT(ef["internal_fraction"].get<double>() + ef["kinetic_fraction"].get<double>(), 1.05);
   EXPECT_TRUE(std::filesystem::exists(out / "profile.csv"));
 
   // crater_history.csv: a check every end_time / 100 (here without the automatic end), in time
