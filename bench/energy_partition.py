@@ -9,7 +9,7 @@ and the rest, which is the pressure work left in u. Beside the rest it prints th
 that p(rho) holds at the end (MODEL.md 3 for the quartz target, MODEL.md 4 for the
 polycarbonate projectile): where the rest exceeds it, pressure forces have made heat. For the
 target it also prints that rest on an h x h grid of starting positions next to the contact.
-A 3d run is counted x4 when all its points have x, y >= 0 (a quarter).
+A 3d half or quarter (symmetry planes) is counted x2 or x4.
 Recorded in docs/validation.md (rz section, "Where the dissipated energy sits").
 Usage: /usr/bin/python3 bench/energy_partition.py RUN_DIR [RUN_DIR ...]
 """
@@ -51,9 +51,10 @@ def sand_elastic_energy(rho, material, phi0, n=9):
 for run in sys.argv[1:]:
     snaps = sorted(glob.glob(run + "/snapshot_*.vtu"))
     s0, s1 = read_vtu(snaps[0]), read_vtu(snaps[-1])
-    rz = np.all(np.abs(s0["x"][:, 1]) < 1e-12)
-    mult = 1.0 if rz or np.any(s0["x"][:, :2] < 0) else 4.0
     scene = json.load(open(run + "/result.json"))["scene"]
+    rz = scene["geometry"] == "rz"
+    # A 3d run through symmetry planes models a half or a quarter: count the whole body.
+    mult = 1.0 if rz else 2.0 ** (int(scene["symmetry"]["x"]) + int(scene["symmetry"]["y"]))
     h = scene["resolution"]["h"]
     sand = scene["target"]["material"]
     if sand not in GRAINS or scene["projectile"]["material"] != "polycarbonate":
