@@ -6,7 +6,7 @@ per-particle viscous_heat and deviatoric_work are the parts of internal_energy d
 artificial viscosity and by the deviatoric stress (energy.csv's viscous_heat_J and
 deviatoric_work_J, summed). The script prints, per body, the internal energy U, these two parts
 and the rest, which is the pressure work left in u. Beside the rest it prints the elastic energy
-that p(rho) holds at the end (MODEL.md 3 for the quartz target, MODEL.md 4 for the
+that p(rho) holds at the end (MODEL.md 3 for a quartz or glass target, MODEL.md 4 for the
 polycarbonate projectile): where the rest exceeds it, pressure forces have made heat. For the
 target it also prints that rest on an h x h grid of starting positions next to the contact.
 A 3d half or quarter (symmetry planes) is counted x2 or x4.
