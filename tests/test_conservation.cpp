@@ -12,16 +12,6 @@
 using namespace crater;
 
 namespace {
-/// A polycarbonate block striking a pre-compressed quartz block, no gravity, no walls.
-Particles collisionSetup(const Material& sand) {
-  Particles P;
-  const double h = 0.002;
-  const double rho_s = sand.granular.density(1e5);
-  testutil::addBlock(P, 10, 10, 6, h, Vec3(0, 0, -6 * h), rho_s, Vec3::Zero(), 0, kTarget);
-  testutil::addBlock(P, 4, 4, 4, h, Vec3(3 * h, 3 * h, 0.0), 1200.0, Vec3(10.0, 5.0, -150.0), 1, kProjectile);
-  return P;
-}
-
 Vec3 momentum(const Particles& P) {
   Vec3 m = Vec3::Zero();
   for (size_t i = 0; i < P.size(); ++i) m += P.mass[i] * P.v[i];
@@ -31,7 +21,7 @@ Vec3 momentum(const Particles& P) {
 
 TEST(Conservation, MomentumToRoundOffInAFreeCollision) {
   const Material sand = testutil::quartz();
-  Particles P = collisionSetup(sand);
+  Particles P = testutil::polycarbonateStrikingSand(sand);
   RateEvaluator ev(testutil::plainConfig(0.002), {sand, testutil::polycarbonate()});
   Integrator integ;
   const Vec3 p0 = momentum(P);
@@ -105,7 +95,7 @@ void expectThreadIndependent(Run run) {
 TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalStates) {
   expectThreadIndependent([] {
     const Material sand = testutil::quartz();
-    Particles P = collisionSetup(sand);
+    Particles P = testutil::polycarbonateStrikingSand(sand);
     RateEvaluator ev(testutil::plainConfig(0.002), {sand, testutil::polycarbonate()});
     Integrator integ;
     for (int s = 0; s < 100; ++s) integ.step(P, ev, 1.0);

@@ -62,15 +62,6 @@ void expectAllHeatViscous(bool rz) {
   }
 }
 
-/// The elastic-plastic collision of test_conservation: a polycarbonate block on compressed sand.
-Particles strikeSetup(const Material& sand) {
-  Particles P;
-  const double h = 0.002;
-  testutil::addBlock(P, 10, 10, 6, h, Vec3(0, 0, -6 * h), sand.granular.density(1e5), Vec3::Zero(), 0);
-  testutil::addBlock(P, 4, 4, 4, h, Vec3(3 * h, 3 * h, 0.0), 1200.0, Vec3(10.0, 5.0, -150.0), 1, kProjectile);
-  return P;
-}
-
 }  // namespace
 
 TEST(EnergyPartition, AllHeatIsViscousWhenNothingCarriesStress3D) { expectAllHeatViscous(false); }
@@ -80,7 +71,7 @@ TEST(EnergyPartition, ViscousHeatIsNonNegativeOnEveryParticle) {
   // In 3d each pair's viscous heating, -(m_j / 2) Pi (v_j - v_i) . grad_i W, is >= 0: Pi > 0 only
   // for approaching pairs, and then (v_j - v_i) . grad_i W < 0 (MODEL.md 1).
   const Material sand = testutil::quartz();
-  Particles P = strikeSetup(sand);
+  Particles P = testutil::polycarbonateStrikingSand(sand);
   RateEvaluator ev(testutil::plainConfig(0.002), {sand, testutil::polycarbonate()});
   Integrator integ;
   for (int s = 0; s < 300; ++s) integ.step(P, ev, 1.0);
@@ -92,7 +83,7 @@ TEST(EnergyPartition, ViscousHeatIsNonNegativeOnEveryParticle) {
 
 TEST(EnergyPartition, NoViscousHeatWithoutViscosity) {
   const Material sand = testutil::quartz();
-  Particles P = strikeSetup(sand);
+  Particles P = testutil::polycarbonateStrikingSand(sand);
   SolverConfig cfg = testutil::plainConfig(0.002);
   cfg.alpha = cfg.beta = 0.0;
   RateEvaluator ev(cfg, {sand, testutil::polycarbonate()});

@@ -43,6 +43,16 @@ inline Material quartz(double phi = 0.4, double nu = 0.25) {
   return MaterialLibrary::builtin().resolve("quartz", phi, nu, "test");
 }
 
+/// A polycarbonate block (4^3 particles) striking a quartz block (10 x 10 x 6) pre-compressed
+/// to 1e5 Pa, obliquely at 150 m/s, h = 2 mm, no gravity, no walls.
+inline Particles polycarbonateStrikingSand(const Material& sand) {
+  Particles P;
+  const double h = 0.002;
+  addBlock(P, 10, 10, 6, h, Vec3(0, 0, -6 * h), sand.granular.density(1e5), Vec3::Zero(), 0, kTarget);
+  addBlock(P, 4, 4, 4, h, Vec3(3 * h, 3 * h, 0.0), 1200.0, Vec3(10.0, 5.0, -150.0), 1, kProjectile);
+  return P;
+}
+
 inline SolverConfig plainConfig(double h, double gravity = 0.0) {
   SolverConfig c;
   c.h = h;
