@@ -62,6 +62,16 @@ void expectAllHeatViscous(bool rz) {
   }
 }
 
+/// The polycarbonate block striking sand (test_support.hpp) after `steps` steps under `cfg`.
+Particles strikeFor(const SolverConfig& cfg, int steps) {
+  const Material sand = testutil::quartz();
+  Particles P = testutil::polycarbonateStrikingSand(sand);
+  RateEvaluator ev(cfg, {sand, testutil::polycarbonate()});
+  Integrator integ;
+  for (int s = 0; s < steps; ++s) integ.step(P, ev, 1.0);
+  return P;
+}
+
 }  // namespace
 
 TEST(EnergyPartition, AllHeatIsViscousWhenNothingCarriesStress3D) { expectAllHeatViscous(false); }
@@ -70,11 +80,7 @@ TEST(EnergyPartition, AllHeatIsViscousWhenNothingCarriesStressRZ) { expectAllHea
 TEST(EnergyPartition, ViscousHeatIsNonNegativeOnEveryParticle) {
   // In 3d each pair's viscous heating, -(m_j / 2) Pi (v_j - v_i) . grad_i W, is >= 0: Pi > 0 only
   // for approaching pairs, and then (v_j - v_i) . grad_i W < 0 (MODEL.md 1).
-  const Material sand = testutil::quartz();
-  Particles P = testutil::polycarbonateStrikingSand(sand);
-  RateEvaluator ev(testutil::plainConfig(0.002), {sand, testutil::polycarbonate()});
-  Integrator integ;
-  for (int s = 0; s < 300; ++s) integ.step(P, ev, 1.0);
+  const Particles P = strikeFor(testutil::plainConfig(0.002), 300);
   const EnergyBudget e = energyBudget(P, 0.0, 0.0, 0.0);
   EXPECT_GT(e.viscous_heat, 0.0);
   EXPECT_NE(e.deviatoric_work, 0.0);
@@ -82,13 +88,9 @@ TEST(EnergyPartition, ViscousHeatIsNonNegativeOnEveryParticle) {
 }
 
 TEST(EnergyPartition, NoViscousHeatWithoutViscosity) {
-  const Material sand = testutil::quartz();
-  Particles P = testutil::polycarbonateStrikingSand(sand);
   SolverConfig cfg = testutil::plainConfig(0.002);
   cfg.alpha = cfg.beta = 0.0;
-  RateEvaluator ev(cfg, {sand, testutil::polycarbonate()});
-  Integrator integ;
-  for (int s = 0; s < 100; ++s) integ.step(P, ev, 1.0);
+  const Particles P = strikeFor(cfg, 100);
   const EnergyBudget e = energyBudget(P, 0.0, 0.0, 0.0);
   EXPECT_NE(e.internal, 0.0);
   EXPECT_NE(e.deviatoric_work, 0.0);
