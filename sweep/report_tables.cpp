@@ -188,7 +188,8 @@ int showStatus(const std::string& file, const ViewOptions& o) {
     const std::string state = has ? last.text(0) : "", reason = has ? last.text(1) : "";
     last.reset();
     const std::string st = shown(p);
-    if (st == "pending" && !has) why = "never run: runs at the next sweep run";
+    if (st == "pending" && !has)
+      why = alive ? "never run: the running driver starts it when a job slot is free" : "never run: runs at the next sweep run";
     else if (st == "pending") why = "will run again: last attempt " + state + (reason.empty() ? "" : " (" + reason + ")");
     else if (st == "interrupted") why = "will run again: its driver was stopped; resumes from its checkpoint";
     else if (st == "running") why = "running now";

@@ -134,3 +134,21 @@ TEST(StudyExpansion, ABlocksReplicatesReplaceTheStudysAndMayPerturbAnotherField)
   EXPECT_FALSE(pts[5].coords.contains("replicate"));  // one run: no replicate coordinate
   fs::remove_all(d);
 }
+
+TEST(StudyExpansion, EveryShippedStudyExpandsIntoValidScenes) {
+  // A shipped study whose field names or values have fallen behind the scene schema (or whose
+  // target is below 1.5 x the planned crater without saying so) would fail only when a user runs
+  // it. expandStudy validates every point's scene as `crater run` does.
+  int studies = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(CRATERLAB_SOURCE_DIR) / "studies")) {
+    if (e.path().extension() != ".json") continue;
+    ++studies;
+    SCOPED_TRACE(e.path().filename().string());
+    try {
+      EXPECT_GT(expandStudy(loadStudy(e.path().string())).size(), 0u);
+    } catch (const std::exception& err) {
+      ADD_FAILURE() << err.what();
+    }
+  }
+  EXPECT_GE(studies, 10);
+}
