@@ -51,7 +51,7 @@ void expectQuickImpact(const std::string& scene) {
             "deviatoric_work_J");
   int rows = 0;
   const bool rz = scene.find("_rz") != std::string::npos;
-  double viscous_before = 0.0, viscous_final = 0.0, internal_final = 0.0;
+  double viscous = 0.0, internal_final = 0.0;  // the last row's viscous heat and internal energy
   while (std::getline(e, line)) {
     double v[9];
     ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", v, v + 1, v + 2, v + 3, v + 4, v + 5,
@@ -64,10 +64,9 @@ void expectQuickImpact(const std::string& scene) {
     EXPECT_LE(v[6], v[1] * (1.0 + 1e-12));
     // In 3d every particle's viscous heating is >= 0 (test_energy_partition), so the sum only grows.
     if (!rz) {
-      EXPECT_GE(v[7], viscous_before);
+      EXPECT_GE(v[7], viscous);
     }
-    viscous_before = v[7];
-    viscous_final = v[7];
+    viscous = v[7];
     internal_final = v[2];
     ++rows;
   }
@@ -75,13 +74,13 @@ void expectQuickImpact(const std::string& scene) {
   // By the end (5 ms) the impact energy is mostly internal energy. The artificial viscosity's part
   // of it is neither all nor none: 0.66 (3d) and 0.54 (rz) at h = r_p; the rest is the
   // deviatoric and pressure work.
-  std::printf("%s: viscous heat %.3g J of internal energy %.3g J\n", scene.c_str(), viscous_final, internal_final);
-  EXPECT_GT(viscous_final, 0.1 * internal_final);
-  EXPECT_LT(viscous_final, 0.9 * internal_final);
+  std::printf("%s: viscous heat %.3g J of internal energy %.3g J\n", scene.c_str(), viscous, internal_final);
+  EXPECT_GT(viscous, 0.1 * internal_final);
+  EXPECT_LT(viscous, 0.9 * internal_final);
   // result.json's energy section is energy.csv's last row over the impact energy.
   const auto& ef = r["energy"];
   EXPECT_NEAR(ef["viscous_heat_fraction"].get<double>() / ef["internal_fraction"].get<double>(),
-              viscous_final / internal_final, 1e-9);
+              viscous / internal_final, 1e-9);
   EXPECT_GT(ef["internal_fraction"].get<double>(), 0.5);  // most of the impact is heat and strain by 5 ms
   // With the budget closed to 2%, kinetic and internal energy hold no more than the impact energy
   // and the little that gravity has released in 5 ms.
