@@ -99,7 +99,18 @@ Scene parseScene(const nlohmann::json& j) {
     P.angle_deg = p.number("angle_deg", 90.0, 0.0, 90.0, false, true);
     p.finish();
     if (s.geometry == Geometry::RZ && P.angle_deg != 90.0)
-      throw SceneError("projectile.angle_deg: an oblique impact is not axisymmetric; geometry \"rz\" needs 90 (use \"3d\" with symmetry.x for a half domain)");
+      throw SceneError("projectile.angle_deg: an oblique impact is not axisymmetric; geometry \"rz\" needs 90 (use \"3d\" with symmetry.y for a half domain)");
+    // An oblique projectile travels downrange along +x in the plane y = 0 (setup.cpp): the
+    // plane of incidence y = 0 is a mirror plane of the scene, the plane x = 0 is not. Mirrored
+    // across x = 0 the run would be two projectiles converging on the impact point.
+    if (s.symmetry_x && P.angle_deg != 90.0) {
+      char msg[320];
+      std::snprintf(msg, sizeof msg,
+                    "symmetry.x: the plane x = 0 is not a mirror plane of an oblique impact (projectile.angle_deg = "
+                    "%g, downrange +x); use symmetry.y alone (the plane of incidence y = 0) for a half domain",
+                    P.angle_deg);
+      throw SceneError(msg);
+    }
   } else {
     root.has("projectile");
     s.projectile.present = false;  // "projectile": null or absent: an unstruck target

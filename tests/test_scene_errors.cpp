@@ -70,6 +70,8 @@ TEST(SceneErrors, EachKindGivesOneLineNamingTheFieldAndNonZeroExit) {
       {"unknown geometry", replaced("\"3d\"", "\"2d\""), "geometry"},
       {"oblique rz impact", [] { auto t = replaced("\"3d\"", "\"rz\""); return t.replace(t.find("\"angle_deg\": 90"), 15, "\"angle_deg\": 45"); }(),
        "projectile.angle_deg"},
+      {"oblique impact mirrored across x = 0", [] { auto t = replaced("\"geometry\": \"3d\",", "\"geometry\": \"3d\", \"symmetry\": { \"x\": true },");
+         return t.replace(t.find("\"angle_deg\": 90"), 15, "\"angle_deg\": 45"); }(), "symmetry.x"},
       {"box target in rz", [] { auto t = replaced("\"3d\"", "\"rz\"");
          return t.replace(t.find("\"shape\": \"hemisphere\", \"radius\": 0.06"), 37,
                           "\"shape\": \"box\", \"size_x\": 0.1, \"depth\": 0.05"); }(), "target.shape"},

@@ -1,7 +1,10 @@
 // Physics: a vertical impact run as a quarter (mirror planes x = 0 and y = 0) gives the same
-// crater and the same energies (times four) as the full 3d target.
+// crater and the same energies (times four) as the full 3d target; an oblique one run as a
+// half (the plane of incidence y = 0) gives the same energies (times two), the same
+// downrange momentum and the same planform as the full target.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "simulation.hpp"
@@ -24,6 +27,31 @@ Outcome runScene(bool quarter) {
   sim.runUntil(0.002, false);
   return {sim.crater(), sim.energyLog().back(), sim.particles().size()};
 }
+
+struct ObliqueOutcome {
+  EnergyBudget energy;
+  double downrange_momentum = 0.0;  ///< sum m v_x of every particle
+  double lateral_momentum = 0.0;    ///< sum m |v_y|
+  size_t particles = 0;
+};
+ObliqueOutcome runOblique(bool half) {
+  auto j = testutil::smallImpactScene(0.06, 0.005, 0.002);
+  j["projectile"]["angle_deg"] = 45;
+  if (half) j["symmetry"] = {{"y", true}};
+  Simulation sim(parseScene(j));
+  sim.prepareTarget();
+  sim.strike();
+  sim.runUntil(0.002, false);
+  ObliqueOutcome o;
+  const Particles& P = sim.particles();
+  for (size_t i = 0; i < P.size(); ++i) {  // fixed order: the same sum on every run
+    o.downrange_momentum += P.mass[i] * P.v[i].x();
+    o.lateral_momentum += P.mass[i] * std::abs(P.v[i].y());
+  }
+  o.energy = sim.energyLog().back();
+  o.particles = P.size();
+  return o;
+}
 }  // namespace
 
 TEST(SymmetryPlanes, QuarterTargetReproducesTheFullTarget) {
@@ -37,4 +65,17 @@ TEST(SymmetryPlanes, QuarterTargetReproducesTheFullTarget) {
   EXPECT_NEAR(quarter.crater.depth / full.crater.depth, 1.0, 1e-6);
   EXPECT_NEAR(4 * quarter.energy.kinetic / full.energy.kinetic, 1.0, 1e-6);
   EXPECT_NEAR(4 * quarter.energy.internal / full.energy.internal, 1.0, 1e-6);
+}
+
+TEST(SymmetryPlanes, ObliqueHalfTargetReproducesTheFullTarget) {
+  const ObliqueOutcome full = runOblique(false), half = runOblique(true);
+  std::printf("oblique 45 deg, full: %zu particles, KE %.6g J, U %.6g J, p_x %.6g kg m/s; half: %zu particles, "
+              "2 KE %.6g J, 2 U %.6g J, 2 p_x %.6g kg m/s\n", full.particles, full.energy.kinetic,
+              full.energy.internal, full.downrange_momentum, half.particles, 2 * half.energy.kinetic,
+              2 * half.energy.internal, 2 * half.downrange_momentum);
+  EXPECT_EQ(full.particles, 2 * half.particles);
+  EXPECT_NEAR(2 * half.energy.kinetic / full.energy.kinetic, 1.0, 1e-6);
+  EXPECT_NEAR(2 * half.energy.internal / full.energy.internal, 1.0, 1e-6);
+  EXPECT_NEAR(2 * half.downrange_momentum / full.downrange_momentum, 1.0, 1e-6);
+  EXPECT_NEAR(2 * half.lateral_momentum / full.lateral_momentum, 1.0, 1e-6);
 }
