@@ -92,6 +92,16 @@ int runScene(const RunArgs& a) {
   o.progress = !a.quiet;
   o.resume = a.resume;
   const auto res = sim.run(o);
+  // Motion that drew on energy the run never had (Simulation::energyDeficit), beyond what the
+  // budget's own error can hide, is an instability: the crater of such a run is not physics.
+  const double deficit = res["run"]["internal_energy_deficit"].get<double>();
+  if (deficit > res["run"]["energy_error"].get<double>())
+    std::fprintf(stderr,
+                 "crater: warning: the internal energy fell %.3g%% of the impact energy below the stored elastic "
+                 "energy (run.internal_energy_deficit): the kinetic energy came from a numerical instability, not "
+                 "from the impact; do not use this crater (seen in oblique impacts with h not below "
+                 "projectile.radius, docs/validation.md)\n",
+                 100.0 * deficit);
   if (!a.quiet)
     std::printf("R_rim = %.4g m, d_c = %.4g m, %ld particles, %ld steps, %.3g s wall, energy error %.3g%%\n",
                 res["crater"]["rim_radius_m"].get<double>(), res["crater"]["depth_m"].get<double>(),

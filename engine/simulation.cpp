@@ -108,6 +108,7 @@ void Simulation::strike() {
   wall_internal0_ = 0.0;
   for (size_t i = 0; i < P_.size(); ++i)
     if (P_.fixed[i]) wall_internal0_ += P_.mass[i] * P_.u[i];
+  stored_energy0_ = storedElasticEnergy(P_, materials_);
   t_ = 0.0;
   steps_ = 0;
   energy_.clear();
@@ -216,7 +217,7 @@ void Simulation::saveCheckpoint(const std::string& file) const {
   buf.write(kCheckpointMagic, 8);
   w.put(std::string(kCommit));
   w.put(scene_key_);
-  w.put(t_); w.put(steps_); w.put(settle_time_); w.put(impact_energy_); w.put(wall_internal0_);
+  w.put(t_); w.put(steps_); w.put(settle_time_); w.put(impact_energy_); w.put(wall_internal0_); w.put(stored_energy0_);
   w.put(next_energy_); w.put(segment_); w.put(settle_wall_); w.put(attempts_);
   w.put(wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - attempt_start_).count());
   w.put(watch_);
@@ -243,7 +244,7 @@ bool Simulation::loadCheckpoint(const std::string& file) {
   r.get(commit);
   r.get(key);
   if (commit != kCommit || key != scene_key_) return false;
-  r.get(t_); r.get(steps_); r.get(settle_time_); r.get(impact_energy_); r.get(wall_internal0_);
+  r.get(t_); r.get(steps_); r.get(settle_time_); r.get(impact_energy_); r.get(wall_internal0_); r.get(stored_energy0_);
   r.get(next_energy_); r.get(segment_); r.get(settle_wall_); r.get(attempts_); r.get(wall_before_);
   r.get(watch_);
   r.get(auto_);
@@ -272,6 +273,13 @@ double Simulation::energyError() const {
   double err = 0.0;
   for (const auto& e : energy_) err = std::max(err, std::abs(e.total() - e0));
   return err / impact_energy_;
+}
+
+double Simulation::energyDeficit() const {
+  if (impact_energy_ <= 0.0) return 0.0;
+  double deficit = 0.0;
+  for (const auto& e : energy_) deficit = std::max(deficit, -(e.internal + e.boundary_work) - stored_energy0_);
+  return deficit / impact_energy_;
 }
 
 ProfileOptions Simulation::profileOptions() const {
@@ -416,6 +424,8 @@ nlohmann::json Simulation::run(const RunOptions& o) {
                 {"escaped_particles", escapedParticles()},
                 {"escaped_particles_max", watch_.escaped_max},
                 {"energy_error", energyError()},
+                {"stored_elastic_energy_fraction", impact_energy_ > 0 ? stored_energy0_ / impact_energy_ : 0.0},
+                {"internal_energy_deficit", energyDeficit()},
                 {"dt_min_s", watch_.dt_min},
                 {"dt_max_s", watch_.dt_max},
                 {"max_target_speed_m_s", watch_.max_speed_target},

@@ -85,6 +85,12 @@ class Simulation {
   double projectileMass() const;
   /// Max |E(t) - E(0)| / impact kinetic energy over the recorded budget.
   double energyError() const;
+  /// How far motion drew on energy the run never had: the largest, over the recorded budget, of
+  /// -(U + W) - E_stored (internal energy of the moving particles plus the wall's take, below
+  /// minus the elastic energy stored at the strike), over the impact energy; 0 when it never
+  /// went below. The kinetic energy can then exceed the impact energy plus what gravity
+  /// released: a numerical instability, not physics (docs/validation.md, oblique impact).
+  double energyDeficit() const;
   void resetWatch() { watch_ = RunWatch{}; }
 
  private:
@@ -99,6 +105,7 @@ class Simulation {
   double settle_time_ = 0.0;
   double impact_energy_ = 0.0;
   double wall_internal0_ = 0.0;
+  double stored_energy0_ = 0.0;  ///< elastic energy of the moving particles at the strike [J]
   RunWatch watch_;
   ImpactDiagnostics diag_;
   std::vector<EnergyBudget> energy_;

@@ -218,7 +218,8 @@ int showResults(const std::string& file, const ViewOptions& o) {
   for (const auto& a : axes) t.header.push_back(a);
   const std::vector<std::pair<std::string, std::string>> metrics = {
       {"R_rim_m", "crater.rim_radius_m"},       {"d_c_m", "crater.depth_m"},
-      {"energy_error", "run.energy_error"},     {"viscous_heat", "energy.viscous_heat_fraction"},
+      {"energy_error", "run.energy_error"},     {"energy_deficit", "run.internal_energy_deficit"},
+      {"viscous_heat", "energy.viscous_heat_fraction"},
       {"particles", "run.particles"},           {"steps", "run.steps"},
       {"wall_s", "run.wall_s"}};
   t.header.push_back("status");
