@@ -1,7 +1,7 @@
 // Physics: short versions of every point of studies/extremes.json (1000 m/s; porosity 0.3/0.5;
 // Poisson 0.027/0.4; both sands; h = 0.773 and 0.258 cm) stay numerically stable: no NaN
 // (Simulation::step throws on one), the energy budget closed within 5% of the impact energy,
-// no sand leaving through the container, and no collapse of the time step. The fine points
+// no internal energy below the stored elastic energy (Simulation::energyDeficit), no sand leaving through the container, and no collapse of the time step. The fine points
 // use a 4 cm target so that the test stays short; the full study is run by
 // `sweep run studies/extremes.json` (docs/validation.md).
 #include <gtest/gtest.h>
@@ -28,10 +28,13 @@ TEST(ExtremesCorners, EveryCornerIsStableOverItsFirstMilliseconds) {
     const std::string what = p.coords.dump() + (fine ? " (fine)" : "");
     ASSERT_NO_THROW(sim.runUntil(scene["run"]["end_time"].get<double>(), false)) << what;
     EXPECT_LT(sim.energyError(), 0.05) << what;
+    // No motion drawn from energy the run never had (crater run's instability warning).
+    EXPECT_LE(sim.energyDeficit(), sim.energyError()) << what;
     EXPECT_EQ(sim.watch().escaped_max, 0) << what;
     EXPECT_EQ(sim.escapedParticles(), 0) << what;
     EXPECT_GT(sim.watch().dt_min, 0.1 * sim.watch().dt_max) << what;
-    std::printf("%s: %zu particles, %ld steps, energy error %.3g%%, dt %.3g..%.3g s\n", what.c_str(),
-                sim.particles().size(), sim.steps(), 100 * sim.energyError(), sim.watch().dt_min, sim.watch().dt_max);
+    std::printf("%s: %zu particles, %ld steps, energy error %.3g%%, deficit %.3g%%, dt %.3g..%.3g s\n", what.c_str(),
+                sim.particles().size(), sim.steps(), 100 * sim.energyError(), 100 * sim.energyDeficit(),
+                sim.watch().dt_min, sim.watch().dt_max);
   }
 }
