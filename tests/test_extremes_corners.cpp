@@ -1,9 +1,10 @@
 // Physics: short versions of every point of studies/extremes.json (1000 m/s; porosity 0.3/0.5;
 // Poisson 0.027/0.4; both sands; h = 0.773 and 0.258 cm) stay numerically stable: no NaN
 // (Simulation::step throws on one), the energy budget closed within 5% of the impact energy,
-// no internal energy below the stored elastic energy (Simulation::energyDeficit), no sand leaving through the container, and no collapse of the time step. The fine points
-// use a 4 cm target so that the test stays short; the full study is run by
-// `sweep run studies/extremes.json` (docs/validation.md).
+// no internal energy below the stored elastic energy (Simulation::energyDeficit), no sand
+// leaving through the container, and no collapse of the time step. The fine points use a 4 cm
+// target so that the test stays short; the full study is run by `sweep run
+// studies/extremes.json` (docs/validation.md).
 #include <gtest/gtest.h>
 
 #include "config_reader.hpp"
