@@ -48,6 +48,96 @@ double autoTargetRadius(const CraterPrediction& p) {
   return std::ceil(kTargetOverCrater * p.radius / 0.005 - 1e-9) * 0.005;
 }
 
+namespace {
+
+/// Particles and cost of a scene as it would run: the same construction as the run.
+nlohmann::json particlesAndCost(const Scene& s) {
+  const Material tm = s.targetMaterial();
+  Particles P;
+  buildTarget(s, tm, P);
+  size_t fixed = 0;
+  for (size_t i = 0; i < P.size(); ++i) fixed += P.fixed[i] ? 1 : 0;
+  const size_t target = P.size();
+  size_t projectile = 0;
+  double c = tm.granular.vp(tm.granular.rho0() * s.gravity * s.target.depth + 1.0);
+  if (s.projectile.present) {
+    const Material pm = s.projectileMaterial();
+    projectile = buildProjectile(s, pm, P);
+    c = std::max(c, pm.elastic.vp());
+  }
+  const double speed = s.projectile.present ? s.projectile.speed : 0.0;
+  // The Courant step of MODEL.md 1 with the fastest signal at the start (usually the
+  // projectile's elastic wave); viscosity shortens it for a while after contact.
+  const double dt = s.run.cfl * s.h / (c + speed);
+  const double steps = s.run.end_time / dt;
+  const double wall = steps * double(P.size()) * kSecondsPerParticleStep;
+  nlohmann::json j;
+  j["particles"] = {{"total", P.size()}, {"target", target}, {"wall", fixed}, {"projectile", projectile}};
+  j["cost"] = {{"time_step_s", dt},
+               {"end_time_s", s.run.end_time},
+               {"steps_at_most", std::llround(steps)},
+               {"wall_s_at_most", wall},
+               {"auto_end", s.run.auto_end},
+               {"seconds_per_particle_step", kSecondsPerParticleStep}};
+  return j;
+}
+
+}  // namespace
+
+std::string modelName(const Scene& s) {
+  if (s.geometry == Geometry::RZ) return "rz";
+  if (s.symmetry_x && s.symmetry_y) return "3d quarter";
+  if (s.symmetry_x) return "3d half (symmetry.x)";
+  if (s.symmetry_y) return "3d half (symmetry.y)";
+  return "3d full";
+}
+
+nlohmann::json alternatives(const Scene& s) {
+  nlohmann::json out = nlohmann::json::array();
+  if (s.target.periodic) return out;  // a periodic box has no mirror plane and no axis
+  const bool vertical = !s.projectile.present || s.projectile.angle_deg == 90.0;
+  struct Model {
+    Geometry g;
+    bool x, y;
+    const char* set;
+    const char* agreement;
+  };
+  std::vector<Model> models;
+  const char* exact = "the same result as the full 3d target, to round-off (test_symmetry_planes)";
+  if (vertical && s.target.shape != TargetShape::Box)
+    models.push_back({Geometry::RZ, false, false, "--set geometry=rz --set symmetry.x=false --set symmetry.y=false",
+                      // Measured on whole craters against the 3d quarter (docs/validation.md,
+                      // studies/rz_vs_3d_rp2.json and rz_vs_3d_ensemble.json).
+                      "R_rim within 2.2 +- 0.7% of the 3d quarter at r_p / h = 2, 7.7 +- 3.4% below it at r_p / h = 1 "
+                      "(docs/validation.md)"});
+  if (vertical)
+    models.push_back({Geometry::ThreeD, true, true, "--set geometry=3d --set symmetry.x=true --set symmetry.y=true", exact});
+  else
+    models.push_back({Geometry::ThreeD, false, true, "--set symmetry.x=false --set symmetry.y=true", exact});
+  models.push_back({Geometry::ThreeD, false, false, "--set geometry=3d --set symmetry.x=false --set symmetry.y=false",
+                    "the reference"});
+  for (const Model& m : models) {
+    Scene a = s;
+    a.geometry = m.g;
+    a.symmetry_x = m.x;
+    a.symmetry_y = m.y;
+    if (modelName(a) == modelName(s)) continue;
+    const nlohmann::json pc = particlesAndCost(a);
+    std::string agreement = m.agreement;
+    if (m.g == Geometry::RZ && s.projectile.present) {
+      char here[64];
+      std::snprintf(here, sizeof here, "; here r_p / h = %.3g", s.projectile.radius / s.h);
+      agreement += here;
+    }
+    out.push_back({{"model", modelName(a)},
+                   {"set", m.set},
+                   {"particles", pc["particles"]["total"]},
+                   {"wall_s_at_most", pc["cost"]["wall_s_at_most"]},
+                   {"agreement", agreement}});
+  }
+  return out;
+}
+
 nlohmann::json planScene(const Scene& s) {
   nlohmann::json j;
   const CraterPrediction p = predictCrater(s);
@@ -71,33 +161,11 @@ nlohmann::json planScene(const Scene& s) {
                            {"value_m", s.h},
                            {"needed_m", s.projectile.radius},
                            {"ok", s.h < s.projectile.radius}});
-  // Particles: the same construction as the run.
-  const Material tm = s.targetMaterial();
-  Particles P;
-  buildTarget(s, tm, P);
-  size_t fixed = 0;
-  for (size_t i = 0; i < P.size(); ++i) fixed += P.fixed[i] ? 1 : 0;
-  const size_t target = P.size();
-  size_t projectile = 0;
-  double c = tm.granular.vp(tm.granular.rho0() * s.gravity * s.target.depth + 1.0);
-  if (s.projectile.present) {
-    const Material pm = s.projectileMaterial();
-    projectile = buildProjectile(s, pm, P);
-    c = std::max(c, pm.elastic.vp());
-  }
-  const double speed = s.projectile.present ? s.projectile.speed : 0.0;
-  j["particles"] = {{"total", P.size()}, {"target", target}, {"wall", fixed}, {"projectile", projectile}};
-  // The Courant step of MODEL.md 1 with the fastest signal at the start (usually the
-  // projectile's elastic wave); viscosity shortens it for a while after contact.
-  const double dt = s.run.cfl * s.h / (c + speed);
-  const double steps = s.run.end_time / dt;
-  const double wall = steps * double(P.size()) * kSecondsPerParticleStep;
-  j["cost"] = {{"time_step_s", dt},
-               {"end_time_s", s.run.end_time},
-               {"steps_at_most", std::llround(steps)},
-               {"wall_s_at_most", wall},
-               {"auto_end", s.run.auto_end},
-               {"seconds_per_particle_step", kSecondsPerParticleStep}};
+  const nlohmann::json pc = particlesAndCost(s);
+  j["particles"] = pc["particles"];
+  j["cost"] = pc["cost"];
+  j["model"] = modelName(s);
+  j["alternatives"] = alternatives(s);
   return j;
 }
 
@@ -132,12 +200,20 @@ std::string describePlan(const nlohmann::json& j) {
                 "particles (%s): %zu (%zu target, %zu of them wall, %zu projectile)\n"
                 "cost: time step ~%.3g s, at most %lld steps to %.3g s%s, about %.3g s wall on 2 cores (%.2g us per "
                 "particle-step)\n",
-                j["geometry"].get<std::string>().c_str(), n["total"].get<size_t>(), n["target"].get<size_t>(),
+                j["model"].get<std::string>().c_str(), n["total"].get<size_t>(), n["target"].get<size_t>(),
                 n["wall"].get<size_t>(), n["projectile"].get<size_t>(), k["time_step_s"].get<double>(),
                 k["steps_at_most"].get<long long>(), k["end_time_s"].get<double>(),
                 k["auto_end"].get<bool>() ? " (auto end: usually fewer)" : "", k["wall_s_at_most"].get<double>(),
                 1e6 * k["seconds_per_particle_step"].get<double>());
   out += line;
+  if (!j["alternatives"].empty()) out += "the same scene modelled otherwise:\n";
+  for (const auto& a : j["alternatives"]) {
+    std::snprintf(line, sizeof line, "  %-20s %8zu particles, about %.3g s wall: %s\n      (%s)\n",
+                  a["model"].get<std::string>().c_str(), a["particles"].get<size_t>(),
+                  a["wall_s_at_most"].get<double>(), a["agreement"].get<std::string>().c_str(),
+                  a["set"].get<std::string>().c_str());
+    out += line;
+  }
   return out;
 }
 

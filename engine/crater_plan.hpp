@@ -30,7 +30,16 @@ CraterPrediction predictCrater(const Scene& s);
 /// The smallest target radius for the prediction, rounded up to 5 mm.
 double autoTargetRadius(const CraterPrediction& p);
 
-/// Everything `crater plan` prints, as JSON: prediction, checks, particles, time step, cost.
+/// How the scene is modelled: "rz", "3d full", "3d half (symmetry.y)", "3d quarter", ...
+std::string modelName(const Scene& s);
+/// The other ways to model the same scene and what each costs: rz and the 3d quarter for a
+/// vertical impact on a round target, the half through the plane of incidence for an oblique
+/// one, the full 3d target; each with its particle count, its wall-time bound, the --set
+/// options that select it and how its result compares (measured, docs/validation.md).
+nlohmann::json alternatives(const Scene& s);
+
+/// Everything `crater plan` prints, as JSON: prediction, checks, particles, time step, cost,
+/// and the alternatives.
 nlohmann::json planScene(const Scene& s);
 /// The plan as a few lines of text.
 std::string describePlan(const nlohmann::json& plan);

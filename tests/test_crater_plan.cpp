@@ -1,10 +1,14 @@
 // Unit + behaviour: crater planning (issue 3). The predicted radius is the pi-scaling law of
 // MODEL.md 7 with the material's exponent; "radius": "auto" gives 1.5 x that (MODEL.md 8);
-// a smaller target is refused unless allowed; the plan counts the particles the run builds.
+// a smaller target is refused unless allowed; the plan counts the particles the run builds and
+// lists the other models of the same scene (rz, the quarter, the half of an oblique impact).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "config_reader.hpp"
 #include "crater_plan.hpp"
@@ -94,4 +98,54 @@ TEST(CraterPlan, CliPlansATooSmallTargetAndSaysTheRunWouldRefuseIt) {
   EXPECT_FALSE(j["checks"][0]["ok"].get<bool>());
   EXPECT_TRUE(j["checks"][0]["crater_run_refuses"].get<bool>());
   EXPECT_EQ(j["geometry"].get<std::string>(), "rz");
+}
+
+TEST(CraterPlan, ListsTheCheaperModelsOfTheSameSceneWithTheirParticleCounts) {
+  auto find = [](const nlohmann::json& alts, const std::string& model) -> const nlohmann::json* {
+    for (const auto& a : alts)
+      if (a["model"] == model) return &a;
+    return nullptr;
+  };
+  // A vertical impact on a hemisphere, modelled in full 3d: rz and the quarter are offered, and
+  // each count is what the plan of that model counts.
+  auto j = testutil::smallImpactScene(0.04, 0.005, 0.001);
+  const auto full = planScene(parseScene(j));
+  EXPECT_EQ(full["model"], "3d full");
+  ASSERT_EQ(full["alternatives"].size(), 2u);
+  auto rz = j, quarter = j;
+  rz["geometry"] = "rz";
+  quarter["symmetry"] = {{"x", true}, {"y", true}};
+  const auto* a_rz = find(full["alternatives"], "rz");
+  const auto* a_q = find(full["alternatives"], "3d quarter");
+  ASSERT_TRUE(a_rz && a_q);
+  EXPECT_EQ((*a_rz)["particles"], planScene(parseScene(rz))["particles"]["total"]);
+  EXPECT_EQ((*a_q)["particles"], planScene(parseScene(quarter))["particles"]["total"]);
+  EXPECT_LT((*a_q)["wall_s_at_most"].get<double>(), 0.5 * full["cost"]["wall_s_at_most"].get<double>());
+  EXPECT_NE((*a_rz)["agreement"].get<std::string>().find("r_p / h = 1"), std::string::npos);
+  // From rz, the 3d models are offered and not rz itself.
+  const auto from_rz = planScene(parseScene(rz));
+  EXPECT_FALSE(find(from_rz["alternatives"], "rz"));
+  EXPECT_TRUE(find(from_rz["alternatives"], "3d quarter"));
+  EXPECT_EQ((*find(from_rz["alternatives"], "3d full"))["particles"], full["particles"]["total"]);
+  // An oblique impact has one mirror plane, the plane of incidence y = 0: neither rz nor the
+  // quarter is offered.
+  auto oblique = j;
+  oblique["projectile"]["angle_deg"] = 45;
+  const auto obl = planScene(parseScene(oblique));
+  ASSERT_EQ(obl["alternatives"].size(), 1u);
+  EXPECT_EQ(obl["alternatives"][0]["model"], "3d half (symmetry.y)");
+  EXPECT_EQ(obl["alternatives"][0]["particles"].get<size_t>() * 2, obl["particles"]["total"].get<size_t>());
+  // Every offered set of --set options, applied to the scene file, selects the model it names.
+  const auto file = std::filesystem::temp_directory_path() / ("crater_plan_alt_" + std::to_string(::getpid()) + ".json");
+  for (const auto& [scene, plan] : {std::pair{j, full}, std::pair{rz, from_rz}, std::pair{oblique, obl}}) {
+    std::ofstream(file) << scene.dump();
+    for (const auto& a : plan["alternatives"]) {
+      std::vector<std::string> sets;
+      std::istringstream words(a["set"].get<std::string>());
+      for (std::string w; words >> w;)
+        if (w != "--set") sets.push_back(w);
+      EXPECT_EQ(modelName(loadScene(file.string(), sets)), a["model"].get<std::string>()) << a["set"];
+    }
+  }
+  std::filesystem::remove(file);
 }
