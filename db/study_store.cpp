@@ -91,6 +91,12 @@ std::vector<PointState> StudyStore::points(int64_t study) {
   return out;
 }
 
+double StudyStore::metric(const std::string& point, const std::string& name, double fallback) {
+  Statement q = db_.prepare("SELECT value FROM metrics WHERE point_id = ?1 AND name = ?2");
+  q.bind(1, point).bind(2, name);
+  return q.step() && !q.isNull(0) ? q.real(0) : fallback;
+}
+
 int64_t StudyStore::beginAttempt(const std::string& point, const AttemptInfo& a) {
   Transaction tx(db_);
   Statement ins = db_.prepare(

@@ -52,6 +52,8 @@ class StudyStore {
   /// The study's id, or -1 if it was never run.
   int64_t findStudy(const std::string& name, const std::string& variant);
   std::vector<PointState> points(int64_t study);
+  /// A metric of a point's last ingested result (a dotted result.json path), or `fallback`.
+  double metric(const std::string& point, const std::string& name, double fallback);
 
   int64_t beginAttempt(const std::string& point, const AttemptInfo& a);
   /// A run that ended badly: the point becomes failed and its failure count grows.

@@ -103,11 +103,25 @@ int runStudy(const std::string& study_file, const RunOptions& o) {
   }
 
   int done = 0, failed = 0, other = 0;
+  std::string unphysical;  // done points whose motion drew on energy no impact supplied
+  int n_unphysical = 0;
   for (const auto& p : store.points(study)) {
     if (p.status == "done") ++done;
     else if (p.status == "failed") ++failed;
     else ++other;
+    if (p.status == "done" &&
+        store.metric(p.id, "run.internal_energy_deficit", 0.0) > store.metric(p.id, "run.energy_error", 0.0)) {
+      unphysical += (n_unphysical++ ? " " : "") + p.id;
+    }
   }
+  // Not only on a terminal: a log must say it too (crater run's warning, Simulation::energyDeficit).
+  if (n_unphysical > 0)
+    std::fprintf(stderr,
+                 "sweep %s: warning: %d done point%s drew on energy the impact never supplied "
+                 "(run.internal_energy_deficit above run.energy_error; sweep results, column energy_deficit): %s; "
+                 "%s from a numerical instability\n",
+                 spec.name.c_str(), n_unphysical, n_unphysical == 1 ? "" : "s", unphysical.c_str(),
+                 n_unphysical == 1 ? "its crater comes" : "their craters come");
   if (o.progress) {
     std::fprintf(stderr, "sweep %s: %d of %zu points done, %d failed, %d not finished (%s)\n", spec.name.c_str(), done,
                  points.size(), failed, other, wd.root().c_str());

@@ -1,9 +1,8 @@
 // Physics: the stored elastic energy is the integral of p / rho^2 (MODEL.md 3 and 4), and a run
-// whose motion draws on energy it never had is flagged (run.internal_energy_deficit and a
-// warning from `crater run`), while a sound impact is not.
+// whose motion draws on energy it never had is flagged (run.internal_energy_deficit, a warning
+// from `crater run` and one from the sweep driver), while a sound impact is not.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +10,7 @@
 
 #include "energy.hpp"
 #include "materials/material.hpp"
+#include "sweep_test_support.hpp"
 #include "test_support.hpp"
 
 using namespace crater;
@@ -26,29 +26,6 @@ double integral(const Material& m, double r0, double r1) {
     s += (k == 0 || k == n ? 0.5 : 1.0) * m.pressure(r) / (r * r);
   }
   return s * (r1 - r0) / n;
-}
-
-struct CliRun {
-  nlohmann::json result;
-  std::string output;
-};
-
-CliRun runCrater(const nlohmann::json& scene, const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("crater_deficit_" + name + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "scene.json") << scene.dump();
-  const std::string cmd = std::string(CRATER_BIN) + " run " + (dir / "scene.json").string() + " --out " +
-                          (dir / "out").string() + " --quiet 2>&1";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 1024> buf{};
-  while (fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-  EXPECT_EQ(pclose(p), 0) << r.output;
-  std::ifstream in(dir / "out" / "result.json");
-  r.result = nlohmann::json::parse(in);
-  std::filesystem::remove_all(dir);
-  return r;
 }
 
 }  // namespace
@@ -77,24 +54,51 @@ TEST(EnergyDeficit, StoredElasticEnergyIsTheIntegralOfPressureOverDensitySquared
 
 TEST(EnergyDeficit, AnImpactThatCreatesEnergyIsFlaggedAndASoundOneIsNot) {
   // The 45-degree impact at h = r_p (a projectile of 8 particles) gains kinetic energy from the
-  // deviatoric work going negative (docs/validation.md, oblique impact); the vertical one does not.
-  auto oblique = testutil::smallImpactScene(0.06, 0.005, 0.002);
-  oblique["projectile"]["angle_deg"] = 45;
-  oblique["symmetry"] = {{"y", true}};
-  auto vertical = testutil::smallImpactScene(0.06, 0.005, 0.002);
-  vertical["symmetry"] = {{"x", true}, {"y", true}};
-  const CliRun bad = runCrater(oblique, "oblique"), good = runCrater(vertical, "vertical");
-  const auto& b = bad.result["run"];
-  const auto& g = good.result["run"];
+  // deviatoric work going negative (docs/validation.md, oblique impact); the vertical one does
+  // not. Run as one study: each point's result.json records its deficit, `crater run` warns in
+  // the oblique point's engine.log only, `sweep results` shows the deficits, and the driver's
+  // summary names the oblique point only, in a log too (no terminal here).
+  const auto dir = std::filesystem::temp_directory_path() / ("crater_deficit_sweep_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  auto base = testutil::smallImpactScene(0.06, 0.005, 0.002);
+  std::ofstream(dir / "base.json") << base.dump();
+  std::ofstream(dir / "study.json") << R"({ "name": "deficit", "base": "base.json",
+    "blocks": [ { "set": { "projectile.angle_deg": 45, "symmetry.y": true } },
+                { "set": { "symmetry.x": true, "symmetry.y": true } } ] })";
+  auto run = [](const std::string& cmd) {
+    const testutil::CommandResult r = testutil::runCommand(cmd);
+    EXPECT_EQ(r.status, 0) << cmd << "\n" << r.output;
+    return r.output;
+  };
+  const std::string study = (dir / "study.json").string();
+  const std::string log = run(std::string(SWEEP_BIN) + " run " + study + " --jobs 1");
+  const auto rows = nlohmann::json::parse(run(std::string(SWEEP_BIN) + " results " + study + " --format json"));
+  ASSERT_EQ(rows.size(), 2u);
+  // In the study's order: the oblique half (1806 particles), then the vertical quarter (903).
+  const std::string oblique_id = rows[0]["point"], vertical_id = rows[1]["point"];
+  EXPECT_EQ(rows[0]["particles"].get<double>(), 2 * rows[1]["particles"].get<double>());
+  EXPECT_GT(rows[0]["energy_deficit"].get<double>(), 0.1);
+  EXPECT_EQ(rows[1]["energy_deficit"].get<double>(), 0.0);
+  const auto point = [&](const std::string& id) { return dir / "deficit" / "points" / id; };
+  const auto result = [&](const std::string& id) {
+    std::ifstream in(point(id) / "result.json");
+    return nlohmann::json::parse(in)["run"];
+  };
+  const auto bad = result(oblique_id), good = result(vertical_id);
   std::printf("oblique: deficit %.4g, energy error %.4g; vertical: deficit %.4g, energy error %.4g; stored %.3g\n",
-              b["internal_energy_deficit"].get<double>(), b["energy_error"].get<double>(),
-              g["internal_energy_deficit"].get<double>(), g["energy_error"].get<double>(),
-              g["stored_elastic_energy_fraction"].get<double>());
+              bad["internal_energy_deficit"].get<double>(), bad["energy_error"].get<double>(),
+              good["internal_energy_deficit"].get<double>(), good["energy_error"].get<double>(),
+              good["stored_elastic_energy_fraction"].get<double>());
   // The lithostatic start of a 6 cm target stores a negligible part of the impact energy.
-  EXPECT_LT(g["stored_elastic_energy_fraction"].get<double>(), 1e-4);
-  EXPECT_GT(b["internal_energy_deficit"].get<double>(), 0.1);
-  EXPECT_GT(b["internal_energy_deficit"].get<double>(), 10 * b["energy_error"].get<double>());
-  EXPECT_NE(bad.output.find("run.internal_energy_deficit"), std::string::npos) << bad.output;
-  EXPECT_EQ(g["internal_energy_deficit"].get<double>(), 0.0);
-  EXPECT_EQ(good.output.find("run.internal_energy_deficit"), std::string::npos) << good.output;
+  EXPECT_LT(good["stored_elastic_energy_fraction"].get<double>(), 1e-4);
+  EXPECT_GT(bad["internal_energy_deficit"].get<double>(), 10 * bad["energy_error"].get<double>());
+  EXPECT_NE(testutil::readText(point(oblique_id) / "engine.log").find("run.internal_energy_deficit"), std::string::npos);
+  EXPECT_EQ(testutil::readText(point(vertical_id) / "engine.log").find("run.internal_energy_deficit"), std::string::npos);
+  const auto warning = log.find("warning: 1 done point drew on energy");
+  ASSERT_NE(warning, std::string::npos) << log;
+  const std::string line = log.substr(warning, log.find('\n', warning) - warning);
+  EXPECT_NE(line.find(oblique_id), std::string::npos) << line;
+  EXPECT_EQ(line.find(vertical_id), std::string::npos) << line;
+  std::filesystem::remove_all(dir);
 }
