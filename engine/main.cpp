@@ -83,8 +83,10 @@ int runScene(const RunArgs& a) {
   if (s.projectile.present && s.h >= s.projectile.radius)
     std::fprintf(stderr,
                  "crater: warning: resolution.h = %g m is not below projectile.radius = %g m: the crater radius does "
-                 "not converge at this resolution (MODEL.md 8)\n",
-                 s.h, s.projectile.radius);
+                 "not converge at this resolution (MODEL.md 8)%s\n",
+                 s.h, s.projectile.radius,
+                 s.projectile.angle_deg != 90.0 ? "; an oblique projectile this coarse makes energy (docs/validation.md)"
+                                                : "");
   Simulation sim(std::move(s));
   RunOptions o;
   o.out_dir = a.out;
