@@ -85,8 +85,10 @@ int runScene(const RunArgs& a) {
                  "crater: warning: resolution.h = %g m is not below projectile.radius = %g m: the crater radius does "
                  "not converge at this resolution (MODEL.md 8)%s\n",
                  s.h, s.projectile.radius,
-                 s.projectile.angle_deg != 90.0 ? "; an oblique projectile this coarse makes energy (docs/validation.md)"
-                                                : "");
+                 s.projectile.angle_deg != 90.0 && s.kernel_correction && s.correct_projectile
+                     ? "; an oblique projectile this coarse, with numerics.kernel_correction = true, makes energy "
+                       "(docs/validation.md)"
+                     : "");
   Simulation sim(std::move(s));
   RunOptions o;
   o.out_dir = a.out;
@@ -101,8 +103,8 @@ int runScene(const RunArgs& a) {
     std::fprintf(stderr,
                  "crater: warning: the internal energy fell %.3g%% of the impact energy below the stored elastic "
                  "energy (run.internal_energy_deficit): the kinetic energy came from a numerical instability, not "
-                 "from the impact; do not use this crater (seen in oblique impacts with h not below "
-                 "projectile.radius, docs/validation.md)\n",
+                 "from the impact; do not use this crater (seen in oblique impacts with the corrected gradient in "
+                 "the projectile's stress rate, numerics.kernel_correction = true; docs/validation.md)\n",
                  100.0 * deficit);
   if (!a.quiet)
     std::printf("R_rim = %.4g m, d_c = %.4g m, %ld particles, %ld steps, %.3g s wall, energy error %.3g%%\n",

@@ -304,7 +304,7 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
 
       // Velocity gradient of the stress rate: corrected, d_b v^a = (A L^T)_ab, L = M^-1.
       Mat3 gradv = Ap;
-      if (cfg_.kernel_correction) {
+      if (cfg_.kernel_correction && (cfg_.correct_projectile || P.body[i] != kProjectile)) {
         Mat3 Mm;
         Mm << M[0], M[3], M[4], M[3], M[1], M[5], M[4], M[5], M[2];
         if (rz) Mm(1, 1) = 1.0;

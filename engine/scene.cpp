@@ -130,9 +130,21 @@ Scene parseScene(const nlohmann::json& j) {
     s.beta = v.number("beta", 2.0, 0.0, 10.0);
     v.finish();
   }
+  // An oblique projectile's stress rate takes the plain gradient unless the scene says otherwise:
+  // with the corrected one, the sheared projectile gains energy from nowhere (measured at h =
+  // r_p and h = r_p / 2; docs/validation.md, oblique impact). Vertical impacts keep MODEL.md 1's
+  // default; none of theirs has shown it.
+  s.correct_projectile = !(s.projectile.present && s.projectile.angle_deg != 90.0);
   if (root.has("numerics")) {
     auto n = root.object("numerics");
-    s.kernel_correction = n.boolean("kernel_correction", true);
+    if (n.has("kernel_correction") && n.raw("kernel_correction").is_string()) {
+      if (n.raw("kernel_correction").get<std::string>() != "target")
+        throw SceneError("numerics.kernel_correction: expected true, false or \"target\" (the sand only)");
+      s.correct_projectile = false;
+    } else if (n.has("kernel_correction")) {
+      s.kernel_correction = n.boolean("kernel_correction", true);
+      s.correct_projectile = true;  // true means everywhere
+    }
     n.finish();
   }
   if (root.has("run")) {
@@ -230,7 +242,10 @@ nlohmann::json Scene::resolved() const {
   j["resolution"] = {{"h", h}, {"support", support}};
   j["gravity"] = gravity;
   j["viscosity"] = {{"alpha", alpha}, {"beta", beta}};
-  j["numerics"] = {{"kernel_correction", kernel_correction}};
+  // "target" only where it was chosen, so that every other scene keeps its canonical text (and
+  // its study point id).
+  j["numerics"] = {{"kernel_correction", kernel_correction && !correct_projectile ? nlohmann::json("target")
+                                                                                 : nlohmann::json(kernel_correction)}};
   nlohmann::json r = {{"end_time", run.end_time}, {"cfl", run.cfl}, {"energy_interval", run.energy_interval},
                       {"snapshots", run.snapshots}, {"auto_end", run.auto_end},
                       {"allow_small_target", run.allow_small_target},

@@ -75,6 +75,12 @@ struct Scene {
   double gravity = 9.8;
   double alpha = 1.0, beta = 2.0;
   bool kernel_correction = true;
+  /// numerics.kernel_correction = "target": the corrected gradient in the sand's stress rate
+  /// only; the projectile's uses the plain one (both allowed by MODEL.md 1). The default for an
+  /// oblique impact (true for a vertical one): a sheared projectile a few particles across gains
+  /// energy from the mismatch between a corrected strain rate and the plain-gradient work
+  /// (docs/validation.md, oblique impact).
+  bool correct_projectile = true;
   RunSpec run;
   DiagnosticsSpec diagnostics;
   MaterialLibrary library = MaterialLibrary::builtin();

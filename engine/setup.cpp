@@ -170,6 +170,7 @@ SolverConfig solverConfigFor(const Scene& s, const Material& target) {
   c.beta = s.beta;
   c.cfl = s.run.cfl;
   c.kernel_correction = s.kernel_correction;
+  c.correct_projectile = s.correct_projectile;
   // Floor: the bulk sound speed at the lithostatic pressure one smoothing length deep (MODEL.md 3).
   const double rho0 = target.granular.rho0();
   const double pf = std::max(rho0 * s.gravity * s.h, 1.0);

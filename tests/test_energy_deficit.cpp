@@ -52,10 +52,26 @@ TEST(EnergyDeficit, StoredElasticEnergyIsTheIntegralOfPressureOverDensitySquared
   EXPECT_NEAR(storedElasticEnergyPerMass(pc, rr, S), 2e12 / (4.0 * pc.elastic.G * rr), 1e-9);
 }
 
+TEST(EnergyDeficit, ObliqueImpactsDefaultToThePlainGradientInTheProjectile) {
+  // Vertical scenes keep their canonical text (and study point ids); an oblique one says
+  // "target"; an explicit true stays true.
+  auto vertical = testutil::smallImpactScene(0.06, 0.005, 0.002);
+  auto oblique = vertical;
+  oblique["projectile"]["angle_deg"] = 45;
+  auto oblique_all = oblique;
+  oblique_all["numerics"] = {{"kernel_correction", true}};
+  EXPECT_EQ(parseScene(vertical).resolved()["numerics"]["kernel_correction"], true);
+  EXPECT_EQ(parseScene(oblique).resolved()["numerics"]["kernel_correction"], "target");
+  EXPECT_EQ(parseScene(oblique_all).resolved()["numerics"]["kernel_correction"], true);
+  EXPECT_FALSE(parseScene(oblique).correct_projectile);
+  EXPECT_TRUE(parseScene(oblique_all).correct_projectile);
+}
+
 TEST(EnergyDeficit, AnImpactThatCreatesEnergyIsFlaggedAndASoundOneIsNot) {
-  // The 45-degree impact at h = r_p (a projectile of 8 particles) gains kinetic energy from the
-  // deviatoric work going negative (docs/validation.md, oblique impact); the vertical one does
-  // not. Run as one study: each point's result.json records its deficit, `crater run` warns in
+  // The 45-degree impact at h = r_p (a projectile of 8 particles) with the corrected gradient
+  // in the projectile's stress rate gains kinetic energy from the deviatoric work going negative
+  // (docs/validation.md, oblique impact); the vertical one does not, nor the oblique one as it
+  // runs by default. Run as one study: each point's result.json records its deficit, `crater run` warns in
   // the oblique point's engine.log only, `sweep results` shows the deficits, and the driver's
   // summary names the oblique point only, in a log too (no terminal here).
   const auto dir = std::filesystem::temp_directory_path() / ("crater_deficit_sweep_" + std::to_string(::getpid()));
@@ -64,8 +80,9 @@ TEST(EnergyDeficit, AnImpactThatCreatesEnergyIsFlaggedAndASoundOneIsNot) {
   auto base = testutil::smallImpactScene(0.06, 0.005, 0.002);
   std::ofstream(dir / "base.json") << base.dump();
   std::ofstream(dir / "study.json") << R"({ "name": "deficit", "base": "base.json",
-    "blocks": [ { "set": { "projectile.angle_deg": 45, "symmetry.y": true } },
-                { "set": { "symmetry.x": true, "symmetry.y": true } } ] })";
+    "blocks": [ { "set": { "projectile.angle_deg": 45, "symmetry.y": true, "numerics.kernel_correction": true } },
+                { "set": { "symmetry.x": true, "symmetry.y": true } },
+                { "set": { "projectile.angle_deg": 45, "symmetry.y": true } } ] })";
   auto run = [](const std::string& cmd) {
     const testutil::CommandResult r = testutil::runCommand(cmd);
     EXPECT_EQ(r.status, 0) << cmd << "\n" << r.output;
@@ -74,12 +91,16 @@ TEST(EnergyDeficit, AnImpactThatCreatesEnergyIsFlaggedAndASoundOneIsNot) {
   const std::string study = (dir / "study.json").string();
   const std::string log = run(std::string(SWEEP_BIN) + " run " + study + " --jobs 1");
   const auto rows = nlohmann::json::parse(run(std::string(SWEEP_BIN) + " results " + study + " --format json"));
-  ASSERT_EQ(rows.size(), 2u);
-  // In the study's order: the oblique half (1806 particles), then the vertical quarter (903).
+  ASSERT_EQ(rows.size(), 3u);
+  // In the study's order: the oblique half (1806 particles) with the corrected gradient in the
+  // projectile too, the vertical quarter (903), and the oblique half as it runs by default (the
+  // projectile's stress rate on the plain gradient, Scene::correct_projectile).
   const std::string oblique_id = rows[0]["point"], vertical_id = rows[1]["point"];
   EXPECT_EQ(rows[0]["particles"].get<double>(), 2 * rows[1]["particles"].get<double>());
   EXPECT_GT(rows[0]["energy_deficit"].get<double>(), 0.1);
   EXPECT_EQ(rows[1]["energy_deficit"].get<double>(), 0.0);
+  EXPECT_EQ(rows[2]["energy_deficit"].get<double>(), 0.0);
+  EXPECT_LT(rows[2]["energy_error"].get<double>(), 0.01);
   const auto point = [&](const std::string& id) { return dir / "deficit" / "points" / id; };
   const auto result = [&](const std::string& id) {
     std::ifstream in(point(id) / "result.json");

@@ -77,6 +77,8 @@ TEST(SceneErrors, EachKindGivesOneLineNamingTheFieldAndNonZeroExit) {
                           "\"shape\": \"box\", \"size_x\": 0.1, \"depth\": 0.05"); }(), "target.shape"},
       {"poisson out of range", replaced("\"poisson\": 0.25", "\"poisson\": 0.5"), "target.poisson"},
       {"zero h", replaced("\"h\": 0.005", "\"h\": 0"), "resolution.h"},
+      {"unknown kernel correction", replaced("\"support\": 2.0 },", "\"support\": 2.0 }, \"numerics\": { \"kernel_correction\": \"sand\" },"),
+       "numerics.kernel_correction"},
       {"support out of range", replaced("\"support\": 2.0", "\"support\": 9"), "resolution.support"},
       {"target too small for the predicted crater", replaced(", \"allow_small_target\": true", ""), "target.radius"},
       {"auto radius without gravity", [] { auto t = replaced("\"radius\": 0.06", "\"radius\": \"auto\"");
