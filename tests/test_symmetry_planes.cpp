@@ -1,7 +1,7 @@
 // Physics: a vertical impact run as a quarter (mirror planes x = 0 and y = 0) gives the same
 // crater and the same energies (times four) as the full 3d target; an oblique one run as a
-// half (the plane of incidence y = 0) gives the same energies (times two), the same
-// downrange momentum and the same planform as the full target.
+// half (the plane of incidence y = 0) gives the same energies and the same downrange and
+// lateral momentum (times two) as the full target.
 #include <gtest/gtest.h>
 
 #include <cmath>
