@@ -7,6 +7,7 @@ add_library(craterlab_engine STATIC
   config_reader.cpp
   scene.cpp
   materials/material_library.cpp
+  materials/planar_impact.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/library_data.cpp
   cell_grid.cpp
   rates.cpp
