@@ -13,7 +13,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "integrator.hpp"
+#include "materials/material_library.hpp"
+#include "sph/integrator.hpp"
 
 using namespace crater;
 

@@ -7,7 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "config_reader.hpp"
+#include "io/atomic_file.hpp"
+#include "util/config_reader.hpp"
 #include "ingest.hpp"
 #include "local_backend.hpp"
 #include "slurm_backend.hpp"
@@ -64,7 +65,7 @@ int runStudy(const std::string& study_file, const RunOptions& o) {
   for (const auto& p : points) {
     const std::string dir = wd.pointDir(p.id);
     fs::create_directories(dir);
-    if (!fs::exists(dir + "/scene.json")) writeTextAtomic(dir + "/scene.json", p.scene.dump(2) + "\n");
+    if (!fs::exists(dir + "/scene.json")) writeFileAtomic(dir + "/scene.json", p.scene.dump(2) + "\n");
   }
   if (o.retry_failed) {
     const int n = store.resetFailures(study);

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <nlohmann/json.hpp>
 
+#include "io/atomic_file.hpp"
 #include "workdir.hpp"
 
 namespace crater::sweep {
@@ -31,7 +32,7 @@ void flatten(const json& j, const std::string& prefix, std::map<std::string, dou
 std::vector<db::SeriesData> readCsvSeries(const std::string& file, const std::string& prefix) {
   std::vector<db::SeriesData> out;
   if (!fs::exists(file)) return out;
-  std::istringstream in(readText(file));
+  std::istringstream in(readFile(file));
   std::string line;
   if (!std::getline(in, line)) return out;
   std::vector<std::string> names;
@@ -57,7 +58,7 @@ std::vector<db::SeriesData> readCsvSeries(const std::string& file, const std::st
 bool hasResult(const std::string& point_dir) { return fs::exists(point_dir + "/result.json"); }
 
 void ingestPoint(db::StudyStore& store, const std::string& point_id, const std::string& point_dir, long attempt) {
-  const std::string text = readText(point_dir + "/result.json");
+  const std::string text = readFile(point_dir + "/result.json");
   const json r = json::parse(text);
   std::map<std::string, double> metrics;
   flatten(r, "", metrics);

@@ -16,6 +16,7 @@
 #include <map>
 #include <thread>
 
+#include "io/atomic_file.hpp"
 #include "ingest.hpp"
 #include "version.hpp"
 

@@ -3,7 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
-#include "config_reader.hpp"
+#include "util/config_reader.hpp"
 #include "database.hpp"
 #include "driver.hpp"
 #include "report_tables.hpp"

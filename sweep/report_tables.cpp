@@ -6,7 +6,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "config_reader.hpp"
+#include "util/config_reader.hpp"
 #include "database.hpp"
 #include "study.hpp"
 #include "study_store.hpp"

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "io/atomic_file.hpp"
 #include "ingest.hpp"
 #include "version.hpp"
 
@@ -101,7 +102,7 @@ int runSlurm(const DriverContext& c, SlurmStats& stats) {
   const std::string name = slurmJobName(c);
   fs::create_directories(c.wd.slurmDir());
   const std::string script = c.wd.slurmDir() + "/task.sh";
-  writeTextAtomic(script, kTaskScript);
+  writeFileAtomic(script, kTaskScript);
   fs::permissions(script, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read);
   const bool show = c.opt.progress && isatty(2);
   auto busy0 = std::chrono::steady_clock::now();
@@ -129,7 +130,7 @@ int runSlurm(const DriverContext& c, SlurmStats& stats) {
         ++stats.done;
       } else if (fs::exists(exit_file)) {
         const std::string tail = fileTail(dir + "/engine.log", 4000);
-        const int code = std::atoi(readText(exit_file).c_str());
+        const int code = std::atoi(readFile(exit_file).c_str());
         c.store.failAttempt(a.id, a.point_id, code, "array task exit " + std::to_string(code), tail, 0.0);
         ++stats.failed;
       } else if (a.slurm_job_id.empty()) {
@@ -166,7 +167,7 @@ int runSlurm(const DriverContext& c, SlurmStats& stats) {
     const std::string list = c.wd.slurmDir() + "/" + tag + ".list";
     std::string text;
     for (const auto& id : part) text += c.wd.pointDir(id) + "\n";
-    writeTextAtomic(list, text);
+    writeFileAtomic(list, text);
     db::AttemptInfo base;
     base.host = c.host;
     base.engine_version = kVersion;

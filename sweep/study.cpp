@@ -9,8 +9,8 @@
 #include <set>
 #include <sstream>
 
-#include "config_reader.hpp"
-#include "scene.hpp"
+#include "util/config_reader.hpp"
+#include "scene/scene.hpp"
 
 namespace crater::sweep {
 

@@ -11,9 +11,10 @@
 #include <map>
 #include <set>
 
-#include "config_reader.hpp"
+#include "io/atomic_file.hpp"
+#include "util/config_reader.hpp"
 #include "database.hpp"
-#include "materials/material.hpp"
+#include "materials/material_library.hpp"
 #include "pi_scaling.hpp"
 #include "study.hpp"
 #include "study_store.hpp"
@@ -516,7 +517,7 @@ std::string plotScript() {
 
 int drawFigure(const json& data, const std::string& out) {
   const std::string tmp = out + ".data.json";
-  writeTextAtomic(tmp, data.dump());
+  writeFileAtomic(tmp, data.dump());
   // Debian's matplotlib lives with /usr/bin/python3 (a pyenv python3 may come first on PATH).
   const std::string py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   const std::string script = plotScript();

@@ -26,10 +26,4 @@ class Workdir {
   int lock_fd_ = -1;
 };
 
-/// Write text atomically (temporary name in the same folder, then rename).
-void writeTextAtomic(const std::string& file, const std::string& text);
-std::string readText(const std::string& file);
-/// The last `max_bytes` of a file ("" if absent).
-std::string fileTail(const std::string& file, size_t max_bytes);
-
 }  // namespace crater::sweep

@@ -5,7 +5,7 @@
 #include <random>
 #include <set>
 
-#include "cell_grid.hpp"
+#include "sph/cell_grid.hpp"
 
 using namespace crater;
 

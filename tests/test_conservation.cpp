@@ -5,8 +5,8 @@
 
 #include <cstring>
 
-#include "integrator.hpp"
-#include "simulation.hpp"
+#include "sph/integrator.hpp"
+#include "run/simulation.hpp"
 #include "test_support.hpp"
 
 using namespace crater;

@@ -10,9 +10,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "config_reader.hpp"
-#include "crater_plan.hpp"
-#include "simulation.hpp"
+#include "util/config_reader.hpp"
+#include "scene/crater_plan.hpp"
+#include "run/simulation.hpp"
 #include "test_support.hpp"
 
 using namespace crater;

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "crater_profile.hpp"
+#include "measure/crater_profile.hpp"
 
 using namespace crater;
 

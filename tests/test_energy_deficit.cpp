@@ -8,8 +8,8 @@
 #include <fstream>
 #include <string>
 
-#include "energy.hpp"
-#include "materials/material.hpp"
+#include "measure/energy.hpp"
+#include "materials/material_library.hpp"
 #include "sweep_test_support.hpp"
 #include "test_support.hpp"
 

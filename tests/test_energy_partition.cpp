@@ -3,8 +3,8 @@
 // must be those terms, sign-definite where the physics says so, and zero where the term is off.
 #include <gtest/gtest.h>
 
-#include "energy.hpp"
-#include "integrator.hpp"
+#include "measure/energy.hpp"
+#include "sph/integrator.hpp"
 #include "test_support.hpp"
 
 using namespace crater;

@@ -7,8 +7,8 @@
 // studies/extremes.json` (docs/validation.md).
 #include <gtest/gtest.h>
 
-#include "config_reader.hpp"
-#include "simulation.hpp"
+#include "util/config_reader.hpp"
+#include "run/simulation.hpp"
 #include "study.hpp"
 
 using namespace crater;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "materials/material.hpp"
+#include "materials/material_library.hpp"
 
 using namespace crater;
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "kernel.hpp"
+#include "sph/kernel.hpp"
 #include "test_support.hpp"
 
 using namespace crater;

@@ -13,7 +13,7 @@
 #include <map>
 #include <memory>
 
-#include "integrator.hpp"
+#include "sph/integrator.hpp"
 #include "materials/planar_impact.hpp"
 #include "test_support.hpp"
 

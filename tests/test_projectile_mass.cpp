@@ -6,7 +6,7 @@
 #include <cmath>
 #include <functional>
 
-#include "setup.hpp"
+#include "scene/setup.hpp"
 #include "test_support.hpp"
 
 using namespace crater;

@@ -10,7 +10,7 @@
 
 #include <cstdio>
 
-#include "integrator.hpp"
+#include "sph/integrator.hpp"
 #include "test_support.hpp"
 
 using namespace crater;

@@ -3,7 +3,7 @@
 
 #include <cstdio>
 
-#include "simulation.hpp"
+#include "run/simulation.hpp"
 #include "test_support.hpp"
 
 using namespace crater;

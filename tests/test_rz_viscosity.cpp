@@ -10,7 +10,7 @@
 
 #include <cmath>
 
-#include "rates.hpp"
+#include "sph/rates.hpp"
 #include "test_support.hpp"
 
 using namespace crater;

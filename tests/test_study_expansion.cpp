@@ -3,7 +3,7 @@
 
 #include <set>
 
-#include "config_reader.hpp"
+#include "util/config_reader.hpp"
 #include "study.hpp"
 #include "sweep_test_support.hpp"
 #include "test_support.hpp"

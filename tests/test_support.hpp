@@ -2,7 +2,8 @@
 // Shared helpers for the tests: scenes from JSON text, small lattices.
 #include <nlohmann/json.hpp>
 
-#include "scene.hpp"
+#include "materials/material_library.hpp"
+#include "scene/scene.hpp"
 
 namespace crater::testutil {
 
@@ -24,8 +25,8 @@ inline nlohmann::json smallImpactScene(double radius = 0.06, double h = 0.005, d
 
 }  // namespace crater::testutil
 
-#include "particles.hpp"
-#include "rates.hpp"
+#include "sph/particles.hpp"
+#include "sph/rates.hpp"
 
 namespace crater::testutil {
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "simulation.hpp"
+#include "run/simulation.hpp"
 #include "test_support.hpp"
 
 using namespace crater;

@@ -1,6 +1,6 @@
-#include "materials/material.hpp"
+#include "materials/material_library.hpp"
 
-#include "config_reader.hpp"
+#include "util/config_reader.hpp"
 
 namespace crater {
 

@@ -4,7 +4,7 @@
 /// (airborne particles excluded), rim radius R_rim, depth d_c and rim height.
 #include <vector>
 
-#include "particles.hpp"
+#include "sph/particles.hpp"
 
 namespace crater {
 

@@ -5,11 +5,11 @@
 /// order, so the result does not depend on the thread count.
 #include <vector>
 
-#include "cell_grid.hpp"
-#include "kernel.hpp"
+#include "sph/cell_grid.hpp"
+#include "sph/kernel.hpp"
 #include "materials/material.hpp"
-#include "particles.hpp"
-#include "solver_config.hpp"
+#include "sph/particles.hpp"
+#include "sph/solver_config.hpp"
 
 namespace crater {
 

@@ -1,4 +1,4 @@
-#include "crater_profile.hpp"
+#include "measure/crater_profile.hpp"
 
 #include <algorithm>
 #include <cmath>

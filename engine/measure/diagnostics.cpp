@@ -1,12 +1,12 @@
-#include "diagnostics.hpp"
+#include "measure/diagnostics.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
 #include "power_law_fit.hpp"
-#include "setup.hpp"
-#include "simulation.hpp"
+#include "scene/setup.hpp"
+#include "io/atomic_file.hpp"
 
 namespace crater {
 

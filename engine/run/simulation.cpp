@@ -1,4 +1,4 @@
-#include "simulation.hpp"
+#include "run/simulation.hpp"
 
 #include <omp.h>
 
@@ -10,12 +10,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "binary_io.hpp"
-#include "config_reader.hpp"
-#include "progress.hpp"
-#include "setup.hpp"
+#include "io/atomic_file.hpp"
+#include "util/binary_io.hpp"
+#include "util/config_reader.hpp"
+#include "run/progress.hpp"
+#include "scene/setup.hpp"
 #include "version.hpp"
-#include "vtk_writer.hpp"
+#include "io/vtk_writer.hpp"
 
 namespace crater {
 
@@ -26,18 +27,6 @@ std::vector<Material> runMaterials(const Scene& s) {
   return m;
 }
 }  // namespace
-
-void writeFileAtomic(const std::string& file, const std::string& text) {
-  const std::string tmp = file + ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-    if (!o) throw std::runtime_error("cannot write " + tmp);
-    o << text;
-    o.flush();
-    if (!o) throw std::runtime_error("write failed: " + tmp);
-  }
-  std::filesystem::rename(tmp, file);
-}
 
 Simulation::Simulation(Scene scene)
     : scene_(std::move(scene)),

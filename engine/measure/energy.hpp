@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "materials/material.hpp"
-#include "particles.hpp"
+#include "sph/particles.hpp"
 
 namespace crater {
 

@@ -2,9 +2,9 @@
 /// @file setup.hpp
 /// @brief Particles of a scene: the target lattice in its lithostatic state (MODEL.md section 5),
 /// the container wall, the projectile, and the solver settings the scene implies.
-#include "particles.hpp"
-#include "scene.hpp"
-#include "solver_config.hpp"
+#include "sph/particles.hpp"
+#include "scene/scene.hpp"
+#include "sph/solver_config.hpp"
 
 namespace crater {
 

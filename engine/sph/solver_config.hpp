@@ -3,7 +3,7 @@
 /// @brief Numerical settings shared by the rate evaluation and the integrator.
 #include <vector>
 
-#include "scene.hpp"
+#include "sph/geometry.hpp"
 
 namespace crater {
 

@@ -1,4 +1,4 @@
-#include "rates.hpp"
+#include "sph/rates.hpp"
 
 #include <Eigen/LU>
 

@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <iostream>
 
-#include "config_reader.hpp"
-#include "crater_plan.hpp"
-#include "simulation.hpp"
+#include "util/config_reader.hpp"
+#include "scene/crater_plan.hpp"
+#include "run/simulation.hpp"
 
 using namespace crater;
 

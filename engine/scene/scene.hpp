@@ -5,11 +5,11 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
-#include "materials/material.hpp"
+#include "materials/material_library.hpp"
+#include "sph/geometry.hpp"
 
 namespace crater {
 
-enum class Geometry { ThreeD, RZ };
 enum class TargetShape { Hemisphere, Box, Cylinder };
 enum class WallKind { Shell, Floor };
 

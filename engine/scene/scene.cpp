@@ -1,10 +1,10 @@
-#include "scene.hpp"
+#include "scene/scene.hpp"
 
 #include <cmath>
 #include <cstdio>
 
-#include "config_reader.hpp"
-#include "crater_plan.hpp"
+#include "util/config_reader.hpp"
+#include "scene/crater_prediction.hpp"
 
 namespace crater {
 

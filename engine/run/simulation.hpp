@@ -6,12 +6,12 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
-#include "crater_profile.hpp"
-#include "diagnostics.hpp"
-#include "energy.hpp"
-#include "integrator.hpp"
-#include "rates.hpp"
-#include "scene.hpp"
+#include "measure/crater_profile.hpp"
+#include "measure/diagnostics.hpp"
+#include "measure/energy.hpp"
+#include "sph/integrator.hpp"
+#include "sph/rates.hpp"
+#include "scene/scene.hpp"
 
 namespace crater {
 
@@ -141,8 +141,5 @@ class Simulation {
   CraterMetrics crater(RateEvaluator& ev, SurfaceProfile* final_profile);
   void recordEnergy();
 };
-
-/// Write text to `file` atomically (temporary name in the same folder, then rename).
-void writeFileAtomic(const std::string& file, const std::string& text);
 
 }  // namespace crater

@@ -1,4 +1,4 @@
-#include "cell_grid.hpp"
+#include "sph/cell_grid.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 /// @file integrator.hpp
 /// @brief Second-order predictor-corrector (midpoint) time stepping with the yield return
 /// applied to every predicted stress (MODEL.md sections 1 and 2).
-#include "rates.hpp"
+#include "sph/rates.hpp"
 
 namespace crater {
 

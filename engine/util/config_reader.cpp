@@ -1,4 +1,4 @@
-#include "config_reader.hpp"
+#include "util/config_reader.hpp"
 
 #include <cmath>
 #include <fstream>

@@ -3,8 +3,8 @@
 /// @brief Particle snapshots as VTK XML unstructured grids (.vtu), which ParaView opens.
 #include <string>
 
-#include "particles.hpp"
-#include "rates.hpp"
+#include "sph/particles.hpp"
+#include "sph/rates.hpp"
 
 namespace crater {
 

@@ -8,10 +8,10 @@
 #include <vector>
 #include <nlohmann/json.hpp>
 
-#include "binary_io.hpp"
-#include "crater_profile.hpp"
-#include "rates.hpp"
-#include "scene.hpp"
+#include "util/binary_io.hpp"
+#include "measure/crater_profile.hpp"
+#include "sph/rates.hpp"
+#include "scene/scene.hpp"
 
 namespace crater {
 

@@ -1,8 +1,8 @@
-#include "setup.hpp"
+#include "scene/setup.hpp"
 
 #include <cmath>
 
-#include "config_reader.hpp"
+#include "util/config_reader.hpp"
 
 namespace crater {
 

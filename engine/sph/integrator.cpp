@@ -1,4 +1,4 @@
-#include "integrator.hpp"
+#include "sph/integrator.hpp"
 
 #include <cmath>
 
