@@ -2,8 +2,25 @@
 
 #include <cmath>
 #include <fstream>
+#include <type_traits>
 
 namespace crater {
+
+namespace {
+
+template <class T>
+void writeArray(std::ofstream& o, const char* name, const std::vector<T>& a) {
+  if constexpr (std::is_same_v<T, Vec3>) {
+    o << "<DataArray type=\"Float64\" Name=\"" << name << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    for (const Vec3& q : a) o << q.x() << ' ' << q.y() << ' ' << q.z() << '\n';
+  } else {
+    o << "<DataArray type=\"Float64\" Name=\"" << name << "\" format=\"ascii\">\n";
+    for (const T& q : a) o << double(q) << '\n';
+  }
+  o << "</DataArray>\n";
+}
+
+}  // namespace
 
 void writeVtu(const std::string& file, const Particles& P, const EosState& eos, double t) {
   std::ofstream o(file);
@@ -21,23 +38,20 @@ void writeVtu(const std::string& file, const Particles& P, const EosState& eos, 
   o << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
   for (size_t i = 0; i < n; ++i) o << "1\n";
   o << "</DataArray>\n</Cells>\n<PointData>\n";
-  o << "<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (size_t i = 0; i < n; ++i) o << P.v[i].x() << ' ' << P.v[i].y() << ' ' << P.v[i].z() << '\n';
-  o << "</DataArray>\n";
-  auto scalar = [&](const char* name, auto f) {
-    o << "<DataArray type=\"Float64\" Name=\"" << name << "\" format=\"ascii\">\n";
-    for (size_t i = 0; i < n; ++i) o << f(i) << '\n';
-    o << "</DataArray>\n";
-  };
-  scalar("mass", [&](size_t i) { return P.mass[i]; });  // rz: the whole ring's mass
-  scalar("density", [&](size_t i) { return P.rho[i]; });
-  scalar("pressure", [&](size_t i) { return i < eos.p.size() ? eos.p[i] : 0.0; });
-  scalar("sqrtJ2", [&](size_t i) { return std::sqrt(0.5 * P.S[i].cwiseProduct(P.S[i]).sum()); });
-  scalar("internal_energy", [&](size_t i) { return P.u[i]; });
-  scalar("viscous_heat", [&](size_t i) { return P.u_viscous[i]; });      // the parts of internal_energy
-  scalar("deviatoric_work", [&](size_t i) { return P.u_deviatoric[i]; });
-  scalar("body", [&](size_t i) { return double(P.body[i]); });
-  scalar("fixed", [&](size_t i) { return double(P.fixed[i]); });
+  // The registry's fields that have a snapshot name (rz: mass is the whole ring's), then the
+  // derived pressure and sqrt(J2).
+  P.forEachField([&](size_t k, const auto& a) {
+    using T = typename std::decay_t<decltype(a)>::value_type;
+    if constexpr (!std::is_same_v<T, Mat3>)
+      if (Particles::kVtkNames[k]) writeArray(o, Particles::kVtkNames[k], a);
+  });
+  std::vector<double> p(n, 0.0), j2(n);
+  for (size_t i = 0; i < n; ++i) {
+    if (i < eos.p.size()) p[i] = eos.p[i];
+    j2[i] = std::sqrt(0.5 * P.S[i].cwiseProduct(P.S[i]).sum());
+  }
+  writeArray(o, "pressure", p);
+  writeArray(o, "sqrtJ2", j2);
   o << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 }
 

@@ -214,9 +214,7 @@ void Simulation::saveCheckpoint(const std::string& file) const {
   w.put(energy_);
   w.put(history_);
   w.put(initial_profile_.bin); w.put(initial_profile_.r); w.put(initial_profile_.z);
-  w.put(P_.x); w.put(P_.v); w.put(P_.rho); w.put(P_.u); w.put(P_.u_viscous); w.put(P_.u_deviatoric); w.put(P_.S);
-  w.put(P_.mass);
-  w.put(P_.material); w.put(P_.fixed); w.put(P_.body); w.put(P_.id);
+  P_.forEachField([&](size_t, const auto& a) { w.put(a); });
   diag_.save(w);
   w.put(uint64_t(0x454e44434b50ULL));  // end marker
   writeFileAtomic(file, buf.str());
@@ -241,9 +239,7 @@ bool Simulation::loadCheckpoint(const std::string& file) {
   r.get(history_);
   r.get(initial_profile_.bin); r.get(initial_profile_.r); r.get(initial_profile_.z);
   Particles P;
-  r.get(P.x); r.get(P.v); r.get(P.rho); r.get(P.u); r.get(P.u_viscous); r.get(P.u_deviatoric); r.get(P.S);
-  r.get(P.mass);
-  r.get(P.material); r.get(P.fixed); r.get(P.body); r.get(P.id);
+  P.forEachField([&](size_t, auto& a) { r.get(a); });
   ImpactDiagnostics diag = diag_;
   diag.load(r);
   uint64_t end = 0;

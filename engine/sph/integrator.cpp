@@ -1,8 +1,23 @@
 #include "sph/integrator.hpp"
 
 #include <cmath>
+#include <tuple>
 
 namespace crater {
+
+namespace {
+/// to = from + dt * rate for every evolved scalar of particle i (the registries'
+/// Particles::evolvedScalars and Rates::scalarRates, zipped).
+template <class To, class From, class Rate, size_t... k>
+void advanceEach(To t, From f, Rate d, double dt, size_t i, std::index_sequence<k...>) {
+  ((std::get<k>(t)[i] = std::get<k>(f)[i] + dt * std::get<k>(d)[i]), ...);
+}
+void advanceScalars(const Particles& from, const Rates& r, double dt, size_t i, Particles& to) {
+  constexpr size_t n = std::tuple_size_v<decltype(to.evolvedScalars())>;
+  static_assert(n == std::tuple_size_v<decltype(r.scalarRates())>, "a rate for every evolved scalar");
+  advanceEach(to.evolvedScalars(), from.evolvedScalars(), r.scalarRates(), dt, i, std::make_index_sequence<n>{});
+}
+}  // namespace
 
 void Integrator::advance(const Particles& from, const Particles& vel_src, const Rates& r, double dt, Particles& to) {
   const size_t n = from.size();
@@ -12,10 +27,7 @@ void Integrator::advance(const Particles& from, const Particles& vel_src, const 
       to.x[i] = from.x[i] + dt * vel_src.v[i];
       to.v[i] = from.v[i] + dt * r.dv[i];
     }
-    to.rho[i] = from.rho[i] + dt * r.drho[i];
-    to.u[i] = from.u[i] + dt * r.du[i];
-    to.u_viscous[i] = from.u_viscous[i] + dt * r.du_viscous[i];
-    to.u_deviatoric[i] = from.u_deviatoric[i] + dt * r.du_deviatoric[i];
+    advanceScalars(from, r, dt, i, to);
     Mat3 S = from.S[i] + dt * r.dS[i];
     S = 0.5 * (S + S.transpose());
     S -= (S.trace() / 3.0) * Mat3::Identity();

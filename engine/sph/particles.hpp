@@ -1,9 +1,11 @@
 #pragma once
 /// @file particles.hpp
-/// @brief Particle state, structure of arrays. Positions are 3-vectors in both geometries; in
-/// the r-z geometry x is the radius r, y is always 0 and the yy slot of tensors is the hoop
-/// (theta-theta) component, so one set of arrays and loops serves both.
+/// @brief Particle state, structure of arrays with one field registry. Positions are 3-vectors
+/// in both geometries; in the r-z geometry x is the radius r, y is always 0 and the yy slot of
+/// tensors is the hoop (theta-theta) component, so one set of arrays and loops serves both.
+#include <array>
 #include <cstdint>
+#include <tuple>
 #include <vector>
 #include <Eigen/Core>
 
@@ -17,9 +19,9 @@ enum Body : uint8_t { kTarget = 0, kProjectile = 1 };
 struct Particles {
   std::vector<Vec3> x, v;
   std::vector<double> rho, u;
-  /// The parts of u done by the artificial viscosity and by the deviatoric stress (MODEL.md 1's
-  /// Pi and S terms of du/dt), integrated beside u [J/kg]. Diagnostics only: they do not feed
-  /// back. What is left of u is the pressure work.
+  /// The parts of u done by the artificial viscosity and by the deviatoric stress (the Pi and S
+  /// terms of du/dt, docs/model.md "Balance laws"), integrated beside u [J/kg]. Diagnostics
+  /// only: they do not feed back. What is left of u is the pressure work.
   std::vector<double> u_viscous, u_deviatoric;
   std::vector<Mat3> S;           ///< deviatoric stress (symmetric, trace-free)
   std::vector<double> mass;      ///< physical mass: the particle (3d) or the whole ring (rz) [kg]
@@ -28,22 +30,47 @@ struct Particles {
   std::vector<uint8_t> body;     ///< Body
   std::vector<uint32_t> id;      ///< stable identity
 
+  /// The field registry: every per-particle array, in one order (the checkpoint's), with its
+  /// name and the name it has in VTK snapshots (nullptr: not written as such).
+  static constexpr std::array<const char*, 12> kFieldNames = {
+      "x", "v", "rho", "u", "u_viscous", "u_deviatoric", "S", "mass", "material", "fixed", "body", "id"};
+  static constexpr std::array<const char*, 12> kVtkNames = {
+      nullptr, "velocity", "density", "internal_energy", "viscous_heat", "deviatoric_work", nullptr, "mass",
+      nullptr, "fixed", "body", nullptr};
+  auto fields() { return std::tie(x, v, rho, u, u_viscous, u_deviatoric, S, mass, material, fixed, body, id); }
+  auto fields() const { return std::tie(x, v, rho, u, u_viscous, u_deviatoric, S, mass, material, fixed, body, id); }
+  /// f(index, array) for every field, in registry order.
+  template <class F>
+  void forEachField(F&& f) { visit(fields(), f, std::make_index_sequence<kFieldNames.size()>{}); }
+  template <class F>
+  void forEachField(F&& f) const { visit(fields(), f, std::make_index_sequence<kFieldNames.size()>{}); }
+
+  /// The scalar fields a time step advances with a rate (Rates::scalarRates, same order).
+  auto evolvedScalars() { return std::tie(rho, u, u_viscous, u_deviatoric); }
+  auto evolvedScalars() const { return std::tie(rho, u, u_viscous, u_deviatoric); }
+
   size_t size() const { return x.size(); }
   void add(const Vec3& pos, const Vec3& vel, double density, double m, uint8_t mat, bool is_fixed, Body b) {
-    x.push_back(pos);
-    v.push_back(vel);
-    rho.push_back(density);
-    u.push_back(0.0);
-    u_viscous.push_back(0.0);
-    u_deviatoric.push_back(0.0);
-    S.push_back(Mat3::Zero());
-    mass.push_back(m);
-    material.push_back(mat);
-    fixed.push_back(is_fixed ? 1 : 0);
-    body.push_back(b);
-    id.push_back(uint32_t(id.size()));
+    const size_t i = size();
+    forEachField([](size_t, auto& a) { a.emplace_back(); });
+    x[i] = pos;
+    v[i] = vel;
+    rho[i] = density;
+    u[i] = u_viscous[i] = u_deviatoric[i] = 0.0;
+    S[i].setZero();
+    mass[i] = m;
+    material[i] = mat;
+    fixed[i] = is_fixed ? 1 : 0;
+    body[i] = b;
+    id[i] = uint32_t(i);
   }
+
+ private:
+  template <class T, class F, size_t... I>
+  static void visit(T&& t, F& f, std::index_sequence<I...>) { (f(I, std::get<I>(t)), ...); }
 };
+static_assert(std::tuple_size_v<decltype(std::declval<Particles&>().fields())> == Particles::kFieldNames.size(),
+              "every field of Particles is in its registry");
 
 /// Time derivatives of the evolved fields, one entry per particle.
 struct Rates {
@@ -52,6 +79,8 @@ struct Rates {
   std::vector<double> du_viscous, du_deviatoric;  ///< the Pi and S parts of du (Particles::u_viscous)
   std::vector<Mat3> dS;
   double dt_limit = 0.0;       ///< stable step from this evaluation (min over particles)
+  /// The rates of Particles::evolvedScalars, in its order.
+  auto scalarRates() const { return std::tie(drho, du, du_viscous, du_deviatoric); }
   void resize(size_t n) {
     dv.resize(n); drho.resize(n); du.resize(n); du_viscous.resize(n); du_deviatoric.resize(n); dS.resize(n);
   }
