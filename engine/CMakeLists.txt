@@ -14,6 +14,8 @@ add_library(craterlab_engine STATIC
   sph/rates.cpp
   sph/integrator.cpp
   scene/scene.cpp
+  scene/scene_read.cpp
+  scene/scene_resolve.cpp
   scene/setup.cpp
   scene/crater_prediction.cpp
   scene/crater_plan.cpp
@@ -25,5 +27,5 @@ add_library(craterlab_engine STATIC
 target_include_directories(craterlab_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(craterlab_engine PUBLIC craterlab_analysis Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 
-add_executable(crater cli/main.cpp)
+add_executable(crater cli/main.cpp cli/run_command.cpp cli/plan_command.cpp cli/sound_speed_command.cpp)
 target_link_libraries(crater PRIVATE craterlab_engine CLI11::CLI11)

@@ -16,6 +16,7 @@ enum class WallKind { Shell, Floor };
 struct TargetSpec {
   TargetShape shape = TargetShape::Hemisphere;
   bool radius_auto = false;   ///< "radius": "auto": sized by crater planning (pi-scaling)
+  bool depth_given = false;   ///< a cylinder's depth was given (else it follows the radius)
   double radius = 0.15;       ///< hemisphere / cylinder radius [m]
   double depth = 0.0;         ///< cylinder / box depth [m] (0: equal to radius)
   double size_x = 0.0, size_y = 0.0;  ///< box full widths [m]
@@ -81,6 +82,7 @@ struct Scene {
   /// energy from the mismatch between a corrected strain rate and the plain-gradient work
   /// (docs/validation.md, oblique impact).
   bool correct_projectile = true;
+  bool correct_projectile_given = false;  ///< numerics.kernel_correction was given
   RunSpec run;
   DiagnosticsSpec diagnostics;
   MaterialLibrary library = MaterialLibrary::builtin();
@@ -95,8 +97,23 @@ struct Scene {
   nlohmann::json resolved() const;
 };
 
-/// Parse and validate; throws SceneError with the field path on any problem.
+// A scene goes from JSON to a run in three steps; each throws SceneError naming the field.
+/// 1. Read: every field typed and range-checked, defaults filled in, unknown keys refused.
+Scene readScene(const nlohmann::json& j);
+/// 2. Resolve: the values that depend on other fields ("radius": "auto" from the predicted
+/// crater, the oblique projectile's kernel correction).
+void resolveScene(Scene& s);
+/// 3. Check the fields against each other: materials of the right kind, h against the target
+/// and the projectile, the target against the predicted crater (MODEL.md 8) unless allowed.
+void checkScene(const Scene& s);
+/// The target-size problem of a resolved scene that `crater run` refuses ("" when none), with
+/// or without run.allow_small_target.
+std::string smallTargetProblem(const Scene& s);
+
+/// Read, resolve and check.
 Scene parseScene(const nlohmann::json& j);
+/// A scene file with --set overrides applied, as JSON.
+nlohmann::json sceneJson(const std::string& file, const std::vector<std::string>& overrides = {});
 /// Read a scene file, apply --set overrides, parse.
 Scene loadScene(const std::string& file, const std::vector<std::string>& overrides = {});
 

@@ -1,0 +1,42 @@
+/// @file plan_command.cpp
+/// @brief `crater plan`: what a scene will cost and whether `crater run` accepts it.
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "scene/crater_plan.hpp"
+
+namespace crater::cli {
+
+std::vector<std::string> sceneOverrides(const std::vector<std::string>& set, bool allow_small_target) {
+  std::vector<std::string> all = set;
+  if (allow_small_target) all.push_back("run.allow_small_target=true");
+  return all;
+}
+
+void setupPlan(CLI::App& app, PlanOptions& o) {
+  auto* c = app.add_subcommand("plan", "predicted crater, target-size and resolution checks, particles and cost");
+  c->add_option("scene", o.scene, "scene file (JSON)")->required()->check(CLI::ExistingFile);
+  c->add_option("--set", o.set, "override a scene field: FIELD.PATH=VALUE (repeatable)")->allow_extra_args(false);
+  c->add_flag("--allow-small-target", o.allow_small_target, "plan a target below 1.5 x the predicted crater");
+  c->add_flag("--json", o.json, "print JSON");
+}
+
+int runPlan(const PlanOptions& o) {
+  // A target too small for the predicted crater is planned anyway (that is what the plan is
+  // for); the plan says that `crater run` would refuse it.
+  Scene s = readScene(sceneJson(o.scene, sceneOverrides(o.set, o.allow_small_target)));
+  resolveScene(s);
+  const bool refused = !s.run.allow_small_target && !smallTargetProblem(s).empty();
+  Scene checked = s;
+  checked.run.allow_small_target = true;
+  checkScene(checked);  // every other problem is an error
+  nlohmann::json plan = planScene(s);
+  plan["checks"][0]["crater_run_refuses"] = refused;
+  if (o.json)
+    std::cout << plan.dump(2) << "\n";
+  else
+    std::cout << o.scene << ":\n" << describePlan(plan);
+  return 0;
+}
+
+}  // namespace crater::cli

@@ -1,0 +1,73 @@
+#include <cstdio>
+#include <string>
+
+#include "scene/crater_prediction.hpp"
+#include "scene/scene.hpp"
+#include "util/config_reader.hpp"
+
+namespace crater {
+
+void resolveScene(Scene& s) {
+  if (s.targetMaterial().kind != MaterialKind::Granular)
+    throw SceneError("target.material = \"" + s.target.material + "\" is not a granular material");
+  if (s.projectile.present) s.projectileMaterial();
+  // An oblique projectile's stress rate takes the plain gradient unless the scene says otherwise:
+  // with the corrected one, the sheared projectile gains energy from nowhere (measured at h =
+  // r_p and h = r_p / 2; docs/validation.md, oblique impact). Vertical impacts keep the model's
+  // default (docs/model.md, "Stress"); none of theirs has shown it.
+  if (!s.correct_projectile_given) s.correct_projectile = !(s.projectile.present && s.projectile.angle_deg != 90.0);
+  if (s.target.radius_auto) {
+    const CraterPrediction crater = predictCrater(s);
+    if (!crater.known) throw SceneError("target.radius = \"auto\": no crater prediction (" + crater.why_unknown + ")");
+    s.target.radius = autoTargetRadius(crater);
+    if (!s.target.depth_given) s.target.depth = s.target.radius;
+  }
+}
+
+std::string smallTargetProblem(const Scene& s) {
+  if (s.target.radius_auto) return "";
+  const CraterPrediction crater = predictCrater(s);
+  if (!crater.known || s.target.radius >= kTargetOverCrater * crater.radius) return "";
+  char msg[512];
+  std::snprintf(msg, sizeof msg,
+                "target.radius = %.4g m is below 1.5 x the predicted crater radius %.3g m (MODEL.md 8): give at "
+                "least %.3g m or \"auto\", or set run.allow_small_target (crater run --allow-small-target) to "
+                "accept a crater shrunk by the wall",
+                s.target.radius, crater.radius, autoTargetRadius(crater));
+  return msg;
+}
+
+void checkScene(const Scene& s) {
+  if (!s.run.allow_small_target) {
+    const std::string small = smallTargetProblem(s);
+    if (!small.empty()) throw SceneError(small);
+  }
+  const auto& T = s.target;
+  if (T.shell >= T.radius) throw SceneError("target.shell: must be smaller than the target radius");
+  const double extent = T.shape == TargetShape::Box ? std::min({T.size_x, T.size_y, T.depth}) : std::min(T.radius, T.depth);
+  if (extent < 4.0 * s.h)
+    throw SceneError("resolution.h = " + std::to_string(s.h) + " is too coarse for the target (need h <= " +
+                     std::to_string(extent / 4.0) + ", a quarter of its smallest extent)");
+  if (s.projectile.present && s.projectile.radius < 0.5 * s.h)
+    throw SceneError("projectile.radius = " + std::to_string(s.projectile.radius) +
+                     " is below half the smoothing length h; no particle would represent it");
+}
+
+Scene parseScene(const nlohmann::json& j) {
+  Scene s = readScene(j);
+  resolveScene(s);
+  checkScene(s);
+  return s;
+}
+
+nlohmann::json sceneJson(const std::string& file, const std::vector<std::string>& overrides) {
+  nlohmann::json j = parseJsonFile(file);
+  for (const auto& o : overrides) applyOverride(j, o);
+  return j;
+}
+
+Scene loadScene(const std::string& file, const std::vector<std::string>& overrides) {
+  return parseScene(sceneJson(file, overrides));
+}
+
+}  // namespace crater
