@@ -7,6 +7,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.hpp @ONLY)
 
 add_library(craterlab_engine STATIC
   util/config_reader.cpp
+  util/json_path.cpp
   materials/material_library.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/library_data.cpp
   materials/planar_impact.cpp
@@ -20,10 +21,20 @@ add_library(craterlab_engine STATIC
   scene/crater_prediction.cpp
   scene/crater_plan.cpp
   measure/crater_profile.cpp
+  measure/energy_log.cpp
+  measure/crater_history.cpp
+  measure/seismic_probes.cpp
+  measure/peak_acceleration.cpp
+  measure/shock_attenuation.cpp
   measure/diagnostics.cpp
   io/atomic_file.cpp
   io/vtk_writer.cpp
-  run/simulation.cpp)
+  io/checkpoint.cpp
+  io/run_result.cpp
+  io/result_writer.cpp
+  run/simulation.cpp
+  run/simulation_result.cpp
+  run/simulation_checkpoint.cpp)
 target_include_directories(craterlab_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(craterlab_engine PUBLIC craterlab_analysis Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "util/config_reader.hpp"
+#include "util/json_path.hpp"
 #include "database.hpp"
 #include "study.hpp"
 #include "study_store.hpp"

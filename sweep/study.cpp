@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "util/config_reader.hpp"
+#include "util/json_path.hpp"
 #include "scene/scene.hpp"
 
 namespace crater::sweep {
@@ -81,17 +82,6 @@ json parseStrictJson(const std::string& text, const std::string& where) {
     if (p != std::string::npos) msg = msg.substr(p);
     throw SceneError(where + ": not valid JSON: " + msg);
   }
-}
-
-json valueAt(const json& doc, const std::string& path) {
-  const json* node = &doc;
-  std::stringstream ss(path);
-  std::string part;
-  while (std::getline(ss, part, '.')) {
-    if (!node->is_object() || !node->contains(part)) return nullptr;
-    node = &(*node)[part];
-  }
-  return *node;
 }
 
 std::vector<std::string> StudySpec::axisFields() const {

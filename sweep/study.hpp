@@ -87,7 +87,5 @@ std::string hashText(const std::string& text);
 std::string pointId(const nlohmann::json& resolved_scene);
 /// Parse JSON text, rejecting duplicate keys; syntax errors become one-line SceneErrors.
 nlohmann::json parseStrictJson(const std::string& text, const std::string& where);
-/// The value at a dotted path, or null.
-nlohmann::json valueAt(const nlohmann::json& doc, const std::string& path);
 
 }  // namespace crater::sweep

@@ -13,6 +13,7 @@
 
 #include "io/atomic_file.hpp"
 #include "util/config_reader.hpp"
+#include "util/json_path.hpp"
 #include "database.hpp"
 #include "materials/material_library.hpp"
 #include "pi_scaling.hpp"

@@ -1,5 +1,7 @@
 #include "util/config_reader.hpp"
 
+#include "util/json_path.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -115,25 +117,6 @@ void applyOverride(nlohmann::json& doc, const std::string& assignment) {
     value = text;  // a bare word, e.g. material=glass
   }
   setFieldByPath(doc, path, value, "--set " + path);
-}
-
-void setFieldByPath(nlohmann::json& doc, const std::string& path, const nlohmann::json& value,
-                    const std::string& context) {
-  nlohmann::json* node = &doc;
-  std::stringstream ss(path);
-  std::string part;
-  std::vector<std::string> parts;
-  while (std::getline(ss, part, '.')) parts.push_back(part);
-  if (parts.empty() || path.back() == '.') throw SceneError(context + ": empty field name in path");
-  for (size_t i = 0; i < parts.size(); ++i) {
-    if (parts[i].empty()) throw SceneError(context + ": empty field name in path");
-    if (!node->is_object()) {
-      if (node->is_null()) *node = nlohmann::json::object();
-      else throw SceneError(context + ": " + parts[i - 1] + " is not an object");
-    }
-    node = &(*node)[parts[i]];
-  }
-  *node = value;
 }
 
 nlohmann::json parseJsonFile(const std::string& file) {

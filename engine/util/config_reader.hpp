@@ -50,11 +50,6 @@ class ObjectReader {
 /// "[lo, hi)" style text of a range.
 std::string rangeText(double lo, double hi, bool hi_open, bool lo_open);
 
-/// Set the member at a dotted path ("target.porosity"), creating objects on the way.
-/// `context` prefixes error messages (e.g. "--set target.porosity").
-void setFieldByPath(nlohmann::json& doc, const std::string& path, const nlohmann::json& value,
-                    const std::string& context);
-
 /// Apply "a.b.c=value" to a JSON document (value parsed as JSON, else taken as a string).
 void applyOverride(nlohmann::json& doc, const std::string& assignment);
 

@@ -1,0 +1,48 @@
+#include "io/checkpoint.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/atomic_file.hpp"
+
+namespace crater {
+
+namespace {
+constexpr char kMagic[8] = {'C', 'R', 'T', 'R', 'C', 'K', 'P', '1'};
+constexpr uint64_t kEndMarker = 0x454e44434b50ULL;
+}  // namespace
+
+void saveCheckpoint(const std::string& file, const CheckpointOwner& owner,
+                    const std::function<void(BinaryWriter&)>& state) {
+  std::ostringstream buf(std::ios::binary);
+  BinaryWriter w(buf);
+  buf.write(kMagic, 8);
+  w.put(owner.commit);
+  w.put(owner.scene_key);
+  state(w);
+  w.put(kEndMarker);
+  writeFileAtomic(file, buf.str());
+}
+
+bool loadCheckpoint(const std::string& file, const CheckpointOwner& owner,
+                    const std::function<void(BinaryReader&)>& state) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return false;
+  char magic[8];
+  in.read(magic, 8);
+  if (!in || !std::equal(magic, magic + 8, kMagic)) return false;
+  BinaryReader r(in);
+  std::string commit, key;
+  r.get(commit);
+  r.get(key);
+  if (commit != owner.commit || key != owner.scene_key) return false;
+  state(r);
+  uint64_t end = 0;
+  r.get(end);
+  if (end != kEndMarker) throw std::runtime_error("checkpoint " + file + ": corrupt (no end marker)");
+  return true;
+}
+
+}  // namespace crater

@@ -1,0 +1,234 @@
+#include "io/run_result.hpp"
+
+namespace crater {
+
+using nlohmann::json;
+
+namespace {
+
+// ---- reading: a missing or null member keeps the default ----
+template <class T>
+void get(const json& j, const char* key, T& out) {
+  if (j.is_object() && j.contains(key) && !j[key].is_null()) out = j[key].get<T>();
+}
+const json& sub(const json& j, const char* key) {
+  static const json none;
+  return j.is_object() && j.contains(key) ? j[key] : none;
+}
+
+json fitJson(const analysis::PowerLawFit& f) {
+  return {{"coefficient", f.coefficient()}, {"log10_coefficient", f.log10_coefficient},
+          {"se_log10_coefficient", f.se_log10_coefficient}, {"exponent", f.exponent},
+          {"se_exponent", f.se_exponent}, {"n", f.n}};
+}
+void putFit(json& j, const AttenuationFit& f) {
+  if (!f.fitted) return;
+  j["alpha"] = f.alpha;
+  j["se_alpha"] = f.se_alpha;
+  j["B"] = f.B;
+  j["se_B"] = f.se_B;
+  j["fit_points"] = f.points;
+}
+AttenuationFit readFit(const json& j) {
+  AttenuationFit f;
+  f.fitted = j.is_object() && j.contains("alpha");
+  get(j, "alpha", f.alpha); get(j, "se_alpha", f.se_alpha); get(j, "B", f.B); get(j, "se_B", f.se_B);
+  get(j, "fit_points", f.points);
+  return f;
+}
+
+json diagnosticsJson(const DiagnosticsResult& d) {
+  json probes = json::array();
+  for (const auto& p : d.probes)
+    probes.push_back({{"depth_m", p.depth}, {"distance_m", p.distance}, {"inside_target", p.inside},
+                      {"peak_az_m_s2", p.peak_az}, {"t_peak_az_s", p.t_peak_az}, {"peak_ar_m_s2", p.peak_ar},
+                      {"first_motion", p.first_motion}, {"t_first_motion_s", p.t_first_motion}});
+  json out;
+  out["probes"] = probes;
+  const auto& pa = d.peak_acceleration;
+  json pk = {{"depth_m", pa.depth}, {"curve_columns", {"distance_m", "distance_over_R_rim", "peak_abs_az_m_s2"}},
+             {"curve", pa.curve}};
+  if (pa.fitted) pk["fit"] = fitJson(pa.fit);
+  out["peak_vertical_acceleration"] = pk;
+  json att = {{"arrived", d.attenuation.arrived}, {"t_arrival_s", d.attenuation.t_arrival}, {"P0_pa", d.P0},
+              {"c_s0_m_s", d.cs0}, {"particles", d.attenuation.particles}};
+  putFit(att, d.attenuation.fit);
+  out["attenuation"] = att;
+  json env = {{"curve_columns", {"l_over_rp", "peak_dP_over_P0"}}, {"curve", d.peak_pressure.curve},
+              {"fit_range_l_over_rp", d.peak_pressure.fit_range}};
+  putFit(env, d.peak_pressure.fit);
+  out["peak_pressure"] = env;
+  out["core_pressure"] = {{"resolved", d.core.resolved}, {"P0_pa", d.P0}, {"c_s0_m_s", d.cs0}};
+  if (d.core.resolved) {
+    out["core_pressure"]["peak_pa"] = d.core.peak;
+    out["core_pressure"]["peak_over_P0"] = d.core.peak / d.P0;
+    out["core_pressure"]["t_peak_s"] = d.core.t_peak;
+  }
+  return out;
+}
+
+DiagnosticsResult readDiagnostics(const json& j) {
+  DiagnosticsResult d;
+  d.P0 = d.cs0 = kMissing;
+  for (const auto& p : sub(j, "probes")) {
+    ProbeSummary s;
+    get(p, "depth_m", s.depth); get(p, "distance_m", s.distance); get(p, "inside_target", s.inside);
+    get(p, "peak_az_m_s2", s.peak_az); get(p, "t_peak_az_s", s.t_peak_az); get(p, "peak_ar_m_s2", s.peak_ar);
+    get(p, "first_motion", s.first_motion); get(p, "t_first_motion_s", s.t_first_motion);
+    d.probes.push_back(s);
+  }
+  const json& pk = sub(j, "peak_vertical_acceleration");
+  get(pk, "depth_m", d.peak_acceleration.depth);
+  get(pk, "curve", d.peak_acceleration.curve);
+  if (pk.is_object() && pk.contains("fit")) {
+    const json& f = pk["fit"];
+    d.peak_acceleration.fitted = true;
+    get(f, "log10_coefficient", d.peak_acceleration.fit.log10_coefficient);
+    get(f, "se_log10_coefficient", d.peak_acceleration.fit.se_log10_coefficient);
+    get(f, "exponent", d.peak_acceleration.fit.exponent);
+    get(f, "se_exponent", d.peak_acceleration.fit.se_exponent);
+    get(f, "n", d.peak_acceleration.fit.n);
+  }
+  const json& att = sub(j, "attenuation");
+  get(att, "arrived", d.attenuation.arrived); get(att, "t_arrival_s", d.attenuation.t_arrival);
+  get(att, "particles", d.attenuation.particles); get(att, "P0_pa", d.P0); get(att, "c_s0_m_s", d.cs0);
+  d.attenuation.fit = readFit(att);
+  const json& env = sub(j, "peak_pressure");
+  get(env, "curve", d.peak_pressure.curve);
+  get(env, "fit_range_l_over_rp", d.peak_pressure.fit_range);
+  d.peak_pressure.fit = readFit(env);
+  const json& core = sub(j, "core_pressure");
+  get(core, "resolved", d.core.resolved); get(core, "peak_pa", d.core.peak); get(core, "t_peak_s", d.core.t_peak);
+  get(core, "P0_pa", d.P0); get(core, "c_s0_m_s", d.cs0);
+  return d;
+}
+
+json runJson(const RunInfo& r) {
+  return {{"particles", r.particles},
+          {"moving_particles", r.moving_particles},
+          {"wall_particles", r.wall_particles},
+          {"wall_thickness_m", r.wall_thickness_m},
+          {"steps", r.steps},
+          {"wall_s", r.wall_s},
+          {"settle_wall_s", r.settle_wall_s},
+          {"settle_time_s", r.settle_time_s},
+          {"t_end_s", r.t_end_s},
+          {"stop_reason", r.stop_reason},
+          {"auto_end", {{"enabled", r.auto_end.enabled}, {"rule", r.auto_end.rule},
+                        {"kinetic_fraction_last", r.auto_end.kinetic_fraction_last},
+                        {"stable_checks", r.auto_end.stable_checks}}},
+          {"resumed", r.resumed},
+          {"engine_processes", r.engine_processes},
+          {"escaped_particles", r.escaped_particles},
+          {"escaped_particles_max", r.escaped_particles_max},
+          {"energy_error", r.energy_error},
+          {"stored_elastic_energy_fraction", r.stored_elastic_energy_fraction},
+          {"internal_energy_deficit", r.internal_energy_deficit},
+          {"dt_min_s", r.dt_min_s},
+          {"dt_max_s", r.dt_max_s},
+          {"max_target_speed_m_s", r.max_target_speed_m_s},
+          {"threads", r.threads},
+          {"particle_steps_per_s", r.particle_steps_per_s}};
+}
+
+RunInfo readRun(const json& j) {
+  RunInfo r;
+  get(j, "particles", r.particles); get(j, "moving_particles", r.moving_particles);
+  get(j, "wall_particles", r.wall_particles); get(j, "wall_thickness_m", r.wall_thickness_m);
+  get(j, "steps", r.steps); get(j, "wall_s", r.wall_s); get(j, "settle_wall_s", r.settle_wall_s);
+  get(j, "settle_time_s", r.settle_time_s); get(j, "t_end_s", r.t_end_s); get(j, "stop_reason", r.stop_reason);
+  const json& a = sub(j, "auto_end");
+  get(a, "enabled", r.auto_end.enabled); get(a, "rule", r.auto_end.rule);
+  get(a, "kinetic_fraction_last", r.auto_end.kinetic_fraction_last); get(a, "stable_checks", r.auto_end.stable_checks);
+  get(j, "resumed", r.resumed); get(j, "engine_processes", r.engine_processes);
+  get(j, "escaped_particles", r.escaped_particles); get(j, "escaped_particles_max", r.escaped_particles_max);
+  get(j, "energy_error", r.energy_error); get(j, "stored_elastic_energy_fraction", r.stored_elastic_energy_fraction);
+  get(j, "internal_energy_deficit", r.internal_energy_deficit); get(j, "dt_min_s", r.dt_min_s);
+  get(j, "dt_max_s", r.dt_max_s); get(j, "max_target_speed_m_s", r.max_target_speed_m_s);
+  get(j, "threads", r.threads); get(j, "particle_steps_per_s", r.particle_steps_per_s);
+  return r;
+}
+
+json craterJson(const RunResult& r) {
+  const CraterMetrics& c = r.crater;
+  json j = {{"rim_radius_m", c.rim_radius}, {"depth_m", c.depth}, {"rim_height_m", c.rim_height},
+            {"floor_m", c.floor_z}, {"rim_found", c.found}, {"apparent_found", c.apparent_found},
+            {"apparent_radius_m", c.apparent_radius}, {"apparent_volume_m3", c.apparent_volume}};
+  if (r.has_planform) {
+    const CraterPlanform& p = r.planform;
+    j["planform"] = {{"found", p.found}, {"downrange_m", p.downrange}, {"crossrange_m", p.crossrange},
+                     {"x_min_m", p.x_min}, {"x_max_m", p.x_max}, {"cells", p.cells},
+                     {"elongation", p.crossrange > 0 ? p.downrange / p.crossrange : 0.0}};
+  }
+  return j;
+}
+
+void readCrater(const json& j, RunResult& r) {
+  CraterMetrics& c = r.crater;
+  c.rim_radius = c.depth = c.rim_height = c.floor_z = c.apparent_radius = c.apparent_volume = kMissing;
+  get(j, "rim_radius_m", c.rim_radius); get(j, "depth_m", c.depth); get(j, "rim_height_m", c.rim_height);
+  get(j, "floor_m", c.floor_z); get(j, "rim_found", c.found); get(j, "apparent_found", c.apparent_found);
+  get(j, "apparent_radius_m", c.apparent_radius); get(j, "apparent_volume_m3", c.apparent_volume);
+  const json& p = sub(j, "planform");
+  r.has_planform = p.is_object();
+  get(p, "found", r.planform.found); get(p, "downrange_m", r.planform.downrange);
+  get(p, "crossrange_m", r.planform.crossrange); get(p, "x_min_m", r.planform.x_min);
+  get(p, "x_max_m", r.planform.x_max); get(p, "cells", r.planform.cells);
+}
+
+void flatten(const json& j, const std::string& prefix, std::vector<std::pair<std::string, double>>& out) {
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (prefix.empty() && (it.key() == "scene" || it.key() == "engine")) continue;  // not metrics
+      flatten(it.value(), prefix.empty() ? it.key() : prefix + "." + it.key(), out);
+    }
+  } else if (j.is_number()) {
+    if (std::isfinite(j.get<double>())) out.emplace_back(prefix, j.get<double>());
+  } else if (j.is_boolean()) {
+    out.emplace_back(prefix, j.get<bool>() ? 1.0 : 0.0);
+  }
+}
+
+}  // namespace
+
+json RunResult::toJson() const {
+  json res;
+  res["engine"] = {{"version", engine_version}, {"commit", engine_commit}};
+  res["scene"] = scene;
+  res["crater"] = craterJson(*this);
+  res["projectile"] = {{"mass_kg", projectile.mass_kg}, {"particles", projectile.particles},
+                       {"impact_energy_J", projectile.impact_energy_J},
+                       {"modelled_fraction", projectile.modelled_fraction}};
+  res["run"] = runJson(run);
+  res["energy"] = {{"kinetic_fraction", energy.kinetic}, {"internal_fraction", energy.internal},
+                   {"viscous_heat_fraction", energy.viscous_heat}, {"deviatoric_work_fraction", energy.deviatoric_work}};
+  if (has_diagnostics) res["diagnostics"] = diagnosticsJson(diagnostics);
+  return res;
+}
+
+RunResult RunResult::fromJson(const json& j) {
+  RunResult r;
+  const json& e = sub(j, "engine");
+  get(e, "version", r.engine_version);
+  get(e, "commit", r.engine_commit);
+  r.scene = sub(j, "scene");
+  readCrater(sub(j, "crater"), r);
+  const json& p = sub(j, "projectile");
+  get(p, "mass_kg", r.projectile.mass_kg); get(p, "particles", r.projectile.particles);
+  get(p, "impact_energy_J", r.projectile.impact_energy_J); get(p, "modelled_fraction", r.projectile.modelled_fraction);
+  r.run = readRun(sub(j, "run"));
+  const json& en = sub(j, "energy");
+  get(en, "kinetic_fraction", r.energy.kinetic); get(en, "internal_fraction", r.energy.internal);
+  get(en, "viscous_heat_fraction", r.energy.viscous_heat); get(en, "deviatoric_work_fraction", r.energy.deviatoric_work);
+  r.has_diagnostics = sub(j, "diagnostics").is_object();
+  if (r.has_diagnostics) r.diagnostics = readDiagnostics(j["diagnostics"]);
+  return r;
+}
+
+std::vector<std::pair<std::string, double>> RunResult::metrics() const {
+  std::vector<std::pair<std::string, double>> out;
+  flatten(toJson(), "", out);
+  return out;
+}
+
+}  // namespace crater

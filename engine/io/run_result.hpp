@@ -1,0 +1,73 @@
+#pragma once
+/// @file run_result.hpp
+/// @brief The one definition of a run's result: what `crater run` writes to result.json, what
+/// the sweep ingests and what its reports read. Typed, with to/from JSON; reading an older
+/// result leaves what it lacks at its default (NaN for numbers).
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+#include <nlohmann/json.hpp>
+
+#include "measure/crater_profile.hpp"
+#include "measure/diagnostics.hpp"
+
+namespace crater {
+
+constexpr double kMissing = NAN;
+
+struct ProjectileResult {
+  double mass_kg = kMissing;           ///< the whole body's nominal rho V (also for a quarter)
+  size_t particles = 0;
+  double impact_energy_J = kMissing;   ///< the whole body's
+  double modelled_fraction = kMissing; ///< 1, 1/2 or 1/4 (rz and full 3d: 1)
+};
+
+struct AutoEndResult {
+  bool enabled = false;
+  std::string rule;
+  double kinetic_fraction_last = kMissing;
+  int stable_checks = 0;
+};
+
+struct RunInfo {
+  size_t particles = 0, moving_particles = 0, wall_particles = 0;
+  double wall_thickness_m = kMissing;
+  long steps = 0;
+  double wall_s = kMissing, settle_wall_s = kMissing, settle_time_s = kMissing, t_end_s = kMissing;
+  std::string stop_reason;  ///< crater_stopped_growing | end_time
+  AutoEndResult auto_end;
+  bool resumed = false;
+  int engine_processes = 1;
+  long escaped_particles = 0, escaped_particles_max = 0;
+  double energy_error = kMissing, stored_elastic_energy_fraction = kMissing, internal_energy_deficit = kMissing;
+  double dt_min_s = kMissing, dt_max_s = kMissing, max_target_speed_m_s = kMissing;
+  int threads = 0;
+  double particle_steps_per_s = kMissing;
+};
+
+/// Where the impact energy is at the end, as fractions of it.
+struct EnergyFractions {
+  double kinetic = kMissing, internal = kMissing, viscous_heat = kMissing, deviatoric_work = kMissing;
+};
+
+struct RunResult {
+  std::string engine_version, engine_commit;
+  nlohmann::json scene;        ///< the resolved scene (Scene::resolved)
+  CraterMetrics crater;
+  bool has_planform = false;   ///< 3d runs
+  CraterPlanform planform;
+  ProjectileResult projectile;
+  RunInfo run;
+  EnergyFractions energy;
+  bool has_diagnostics = false;
+  DiagnosticsResult diagnostics;
+
+  nlohmann::json toJson() const;
+  static RunResult fromJson(const nlohmann::json& j);
+  /// Every number of the result (booleans as 0/1) by its dotted path in result.json, in a
+  /// fixed order: the metrics the sweep stores.
+  std::vector<std::pair<std::string, double>> metrics() const;
+};
+
+}  // namespace crater

@@ -1,0 +1,84 @@
+// The result of a finished run (result.json) and its tables, from the simulation's state.
+#include <omp.h>
+
+#include <cmath>
+
+#include "run/simulation.hpp"
+#include "scene/setup.hpp"
+#include "version.hpp"
+
+namespace crater {
+
+RunResult Simulation::makeResult(const CraterMetrics& cm, double wall) const {
+  RunResult res;
+  res.engine_version = kVersion;
+  res.engine_commit = kCommit;
+  res.scene = scene_.resolved();
+  res.crater = cm;
+  if (scene_.geometry == Geometry::ThreeD) {
+    double level = 0.0;
+    int cnt = 0;
+    for (double z : initial_profile_.z)
+      if (std::isfinite(z)) { level += z; ++cnt; }
+    res.has_planform = true;
+    res.planform = measurePlanform(P_, ev_.neighbourCounts(), profileOptions(), cnt ? level / cnt : 0.0,
+                                   scene_.symmetry_x, scene_.symmetry_y);
+  }
+  size_t moving = 0, fixed = 0, proj = 0;
+  for (size_t i = 0; i < P_.size(); ++i) {
+    if (P_.fixed[i]) ++fixed; else ++moving;
+    if (P_.body[i] == kProjectile) ++proj;
+  }
+  // The whole body's mass and energy (a quarter target carries a quarter of them); the energy
+  // budget (energy.csv, run.energy_error) is of the modelled part.
+  const double fraction = scene_.modelledFraction();
+  const double impact = energy_.impactEnergy();
+  res.projectile = {projectileMass() / fraction, proj, impact / fraction, fraction};
+  RunInfo& r = res.run;
+  r.particles = P_.size();
+  r.moving_particles = moving;
+  r.wall_particles = fixed;
+  r.wall_thickness_m = wallThickness(scene_);
+  r.steps = steps_;
+  r.wall_s = wall;
+  r.settle_wall_s = settle_wall_;
+  r.settle_time_s = settle_time_;
+  r.t_end_s = t_;
+  r.stop_reason = stopped() ? "crater_stopped_growing" : "end_time";
+  r.auto_end = {scene_.run.auto_end, AutoEndRule::kText, history_.rule().kinetic_fraction, history_.rule().stable};
+  r.resumed = attempts_ > 1;
+  r.engine_processes = attempts_;
+  r.escaped_particles = escapedParticles();
+  r.escaped_particles_max = watch_.escaped_max;
+  r.energy_error = energyError();
+  r.stored_elastic_energy_fraction = impact > 0 ? energy_.storedEnergy() / impact : 0.0;
+  r.internal_energy_deficit = energyDeficit();
+  r.dt_min_s = watch_.dt_min;
+  r.dt_max_s = watch_.dt_max;
+  r.max_target_speed_m_s = watch_.max_speed_target;
+  r.threads = omp_get_max_threads();
+  r.particle_steps_per_s = wall > settle_wall_ ? double(P_.size()) * steps_ / (wall - settle_wall_) : 0.0;
+  // Where the impact energy is at the end (energy.csv's last row, as fractions of it).
+  const EnergyBudget& last = energy_.records().back();
+  const double e_imp = impact > 0.0 ? impact : 1.0;
+  res.energy = {last.kinetic / e_imp, last.internal / e_imp, last.viscous_heat / e_imp, last.deviatoric_work / e_imp};
+  res.has_diagnostics = true;
+  res.diagnostics = diag_.finish(cm);
+  return res;
+}
+
+NamedTables Simulation::outputTables(const SurfaceProfile& fin) const {
+  NamedTables t;
+  CsvTable prof;
+  prof.columns = {"r_m", "z_surface_m", "z_initial_m"};
+  for (size_t b = 0; b < fin.r.size(); ++b)
+    prof.rows.push_back({fin.r[b], fin.z[b], b < initial_profile_.z.size() ? initial_profile_.z[b] : NAN});
+  t.emplace_back("profile.csv", std::move(prof));
+  t.emplace_back("energy.csv", energy_.table());
+  // The crater as it formed (the automatic end's data), to see when and how it stopped growing.
+  t.emplace_back("crater_history.csv", history_.table());
+  for (auto& d : diag_.tables()) t.push_back(std::move(d));
+  return t;
+}
+
+}  // namespace crater
