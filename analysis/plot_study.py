@@ -1,11 +1,10 @@
 #!/usr/bin/python3
-"""Draw one figure of a craterlab study from the data `sweep plot` prepared (JSON).
+"""Draw one figure of a craterlab study from the data `sweep plot` prepared from its database (JSON).
 
 Usage: plot_study.py DATA.json OUT.png. Only drawing happens here: the numbers (pi groups,
 fits, sound speeds) come from the C++ analysis library through `sweep plot`, so that tables and
 figures cannot disagree. Needs Debian's python3-matplotlib (/usr/bin/python3).
 """
-import csv
 import json
 import math
 import sys
@@ -16,18 +15,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def read_csv(path):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    head, body = rows[0], rows[1:]
-    cols = {h: [] for h in head}
-    for r in body:
-        for h, v in zip(head, r):
-            try:
-                cols[h].append(float(v))
-            except ValueError:
-                cols[h].append(float("nan"))
-    return cols
+def values(v):
+    """A series from the data file: JSON null (a NaN of the database) as NaN."""
+    return [float("nan") if x is None else x for x in v]
 
 
 def scaling(d, ax):
@@ -53,10 +43,9 @@ def scaling(d, ax):
 
 def attenuation(d, ax):
     for r in d["runs"]:
-        c = read_csv(r["csv"])
-        ax.loglog(c["l_over_rp"], c["P_over_P0"], ".", ms=2, alpha=0.4, label=r["label"])
+        ax.loglog(values(r["l_over_rp"]), values(r["P_over_P0"]), ".", ms=2, alpha=0.4, label=r["label"])
         if r.get("alpha") is not None:  # null when the shock never reached the container
-            xs = [1, max(c["l_over_rp"])]
+            xs = [1, max(values(r["l_over_rp"]))]
             ax.loglog(xs, [10 ** r["B"] * x ** (-r["alpha"]) for x in xs], "-",
                       label=f"fit alpha = {r['alpha']:.2f}, B = {r['B']:.2f}")
     ax.set_xlabel(r"$l / r_p$")
@@ -107,10 +96,9 @@ def sound_speed(d, ax):
 
 def profile(d, ax):
     for r in d["runs"]:
-        c = read_csv(r["csv"])
         # Height above the pre-impact surface (the start lattice's top sits h/2 below z = 0).
-        dz = [100 * (z - z0) for z, z0 in zip(c["z_surface_m"], c["z_initial_m"])]
-        line, = ax.plot([100 * x for x in c["r_m"]], dz, "-", label=r["label"])
+        dz = [100 * (z - z0) for z, z0 in zip(values(r["z_surface_m"]), values(r["z_initial_m"]))]
+        line, = ax.plot([100 * x for x in r["r_m"]], dz, "-", label=r["label"])
         if r.get("R_rim_m", 0) > 0:
             ax.axvline(100 * r["R_rim_m"], color=line.get_color(), ls=":", lw=0.8)
     ax.axhline(0.0, color="k", lw=0.5)

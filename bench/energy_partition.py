@@ -6,7 +6,7 @@ per-particle viscous_heat and deviatoric_work are the parts of internal_energy d
 artificial viscosity and by the deviatoric stress (energy.csv's viscous_heat_J and
 deviatoric_work_J, summed). The script prints, per body, the internal energy U, these two parts
 and the rest, which is the pressure work left in u. Beside the rest it prints the elastic energy
-that p(rho) holds at the end (MODEL.md 3 for a quartz or glass target, MODEL.md 4 for the
+that p(rho) holds at the end (docs/model.md 3 for a quartz or glass target, docs/model.md 4 for the
 polycarbonate projectile): where the rest exceeds it, pressure forces have made heat. For the
 target it also prints that rest on an h x h grid of starting positions next to the contact.
 A 3d half or quarter (symmetry planes) is counted x2 or x4.
@@ -33,12 +33,12 @@ def read_vtu(path):
     return out
 
 
-# The grains of MODEL.md 3's table: density, shear modulus, Poisson ratio.
+# The grains of docs/model.md 3's table: density, shear modulus, Poisson ratio.
 GRAINS = {"quartz": (2200.0, 31e9, 0.17), "glass": (2500.0, 25e9, 0.20)}
 
 
 def sand_elastic_energy(rho, material, phi0, n=9):
-    """Specific elastic energy int p / rho^2 d rho of the sand's P(rho) (MODEL.md 3) above rho_0."""
+    """Specific elastic energy int p / rho^2 d rho of the sand's P(rho) (docs/model.md 3) above rho_0."""
     rho_s, G_s, nu_s = GRAINS[material]
     rho0 = (1 - phi0) * rho_s
     A = n * G_s * rho0 / (3 * np.sqrt(2) * np.pi * (1 - nu_s) * rho_s)
@@ -73,7 +73,7 @@ for run in sys.argv[1:]:
             el = sand_elastic_energy(s1["density"][t], sand, phi0) - sand_elastic_energy(s0["density"][t], sand, phi0)
             line += f"  elastic P(rho) {total(el):.3f}"
         else:
-            # Polycarbonate (MODEL.md 4): p = K (rho / rho_ref - 1), so int p / rho^2 d rho is
+            # Polycarbonate (docs/model.md 4): p = K (rho / rho_ref - 1), so int p / rho^2 d rho is
             # K (ln(rho / rho_ref) / rho_ref + 1 / rho - 1 / rho_ref); shear: J2 / (2 G rho).
             K, G, rho_ref, rho = 0.95e9, 0.93e9, 1200.0, s1["density"][t]
             el = K * (np.log(rho / rho_ref) / rho_ref + 1 / rho - 1 / rho_ref)

@@ -4,10 +4,10 @@
 
 namespace crater::db {
 
-const std::vector<std::string>& migrations() {
-  static const std::vector<std::string> m = {
-      // 1: studies, points, attempts, metrics, series, SLURM submissions.
-      R"SQL(
+namespace {
+
+// 1: studies, points, attempts, metrics, series, SLURM submissions.
+const char* const kMigration1 = R"SQL(
 CREATE TABLE studies (
   id          INTEGER PRIMARY KEY,
   name        TEXT NOT NULL,
@@ -94,8 +94,12 @@ CREATE TABLE slurm_jobs (
   list_file     TEXT NOT NULL,
   submitted_at  TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))
 );
-)SQL",
-  };
+)SQL";
+
+}  // namespace
+
+const std::vector<std::string>& migrations() {
+  static const std::vector<std::string> m = {kMigration1};
   return m;
 }
 

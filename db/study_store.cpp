@@ -1,5 +1,6 @@
 #include "study_store.hpp"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 namespace crater::db {
@@ -8,26 +9,10 @@ using nlohmann::json;
 
 namespace {
 
-/// The scene fields kept as indexed columns of points (the usual study axes).
-struct IndexedColumns {
-  static constexpr const char* kSql =
-      "geometry, target_shape, material, porosity, poisson, projectile, speed, angle_deg, h, support, radius, end_time";
-  static constexpr int kCount = 12;
-};
-
 void bindJson(Statement& st, int i, const json& v) {
   if (v.is_number()) st.bind(i, v.get<double>());
   else if (v.is_string()) st.bind(i, v.get<std::string>());
   else st.bindNull(i);
-}
-
-json at(const json& j, std::initializer_list<const char*> path) {
-  const json* n = &j;
-  for (const char* p : path) {
-    if (!n->is_object() || !n->contains(p)) return nullptr;
-    n = &(*n)[p];
-  }
-  return *n;
 }
 
 }  // namespace
@@ -43,21 +28,20 @@ int64_t StudyStore::syncStudy(const std::string& name, const std::string& varian
     up.bind(1, name).bind(2, variant).bind(3, file).bind(4, spec_json).run();
   }
   const int64_t study = findStudy(name, variant);
-  Statement ins = db_.prepare(std::string("INSERT OR IGNORE INTO points (id, scene_json, ") + IndexedColumns::kSql +
-                              ") VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)");
+  std::string cols, marks;
+  for (size_t k = 0; k < indexedColumns().size(); ++k) {
+    cols += std::string(", ") + indexedColumns()[k].column;
+    marks += ", ?" + std::to_string(k + 3);
+  }
+  Statement ins = db_.prepare("INSERT OR IGNORE INTO points (id, scene_json" + cols + ") VALUES (?1, ?2" + marks + ")");
   Statement del = db_.prepare("DELETE FROM study_points WHERE study_id = ?1");
   del.bind(1, study).run();
   Statement link = db_.prepare("INSERT INTO study_points (study_id, point_id, ordinal, coords) VALUES (?1, ?2, ?3, ?4)");
   int ordinal = 0;
   for (const auto& p : points) {
-    const json s = json::parse(p.scene_json);
     ins.bind(1, p.id).bind(2, p.scene_json);
-    const json cols[IndexedColumns::kCount] = {
-        at(s, {"geometry"}),           at(s, {"target", "shape"}),      at(s, {"target", "material"}),
-        at(s, {"target", "porosity"}), at(s, {"target", "poisson"}),    at(s, {"projectile", "material"}),
-        at(s, {"projectile", "speed"}), at(s, {"projectile", "angle_deg"}), at(s, {"resolution", "h"}),
-        at(s, {"resolution", "support"}), at(s, {"target", "radius"}),  at(s, {"run", "end_time"})};
-    for (int k = 0; k < IndexedColumns::kCount; ++k) bindJson(ins, 3 + k, cols[k]);
+    for (size_t k = 0; k < indexedColumns().size(); ++k)
+      bindJson(ins, int(3 + k), k < p.columns.size() ? p.columns[k] : json());
     ins.run();
     link.bind(1, study).bind(2, p.id).bind(3, ordinal++).bind(4, p.coords_json).run();
   }
@@ -80,7 +64,7 @@ std::vector<PointState> StudyStore::points(int64_t study) {
   while (q.step()) {
     PointState s;
     s.id = q.text(0);
-    s.status = q.text(1);
+    s.status = pointStatus(q.text(1));
     s.last_error = q.text(2);
     s.coords_json = q.text(3);
     s.failures = int(q.integer(4));
@@ -97,18 +81,35 @@ double StudyStore::metric(const std::string& point, const std::string& name, dou
   return q.step() && !q.isNull(0) ? q.real(0) : fallback;
 }
 
+std::string StudyStore::resultJson(const std::string& point) {
+  Statement q = db_.prepare("SELECT result_json FROM results WHERE point_id = ?1");
+  q.bind(1, point);
+  return q.step() ? q.text(0) : "";
+}
+
+SeriesData StudyStore::series(const std::string& point, const std::string& name) {
+  Statement q = db_.prepare("SELECT x, value FROM series WHERE point_id = ?1 AND name = ?2 ORDER BY idx");
+  q.bind(1, point).bind(2, name);
+  SeriesData s{name, {}, {}};
+  while (q.step()) {
+    s.x.push_back(q.isNull(0) ? NAN : q.real(0));
+    s.value.push_back(q.isNull(1) ? NAN : q.real(1));
+  }
+  return s;
+}
+
 int64_t StudyStore::beginAttempt(const std::string& point, const AttemptInfo& a) {
   Transaction tx(db_);
   Statement ins = db_.prepare(
       "INSERT INTO attempts (point_id, backend, state, host, engine_version, engine_commit, slurm_job_id, "
       "slurm_task, slurm_job_name) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
-  ins.bind(1, point).bind(2, a.backend).bind(3, a.state).bind(4, a.host).bind(5, a.engine_version).bind(6, a.engine_commit);
+  ins.bind(1, point).bind(2, a.backend).bind(3, toString(a.state)).bind(4, a.host).bind(5, a.engine_version).bind(6, a.engine_commit);
   if (a.slurm_job_id.empty()) ins.bindNull(7).bindNull(8).bindNull(9);
   else ins.bind(7, a.slurm_job_id).bind(8, a.slurm_task).bind(9, a.slurm_job_name);
   ins.run();
   const int64_t id = db_.lastInsertId();
   Statement up = db_.prepare("UPDATE points SET status = ?2 WHERE id = ?1");
-  up.bind(1, point).bind(2, a.state).run();
+  up.bind(1, point).bind(2, toString(a.state)).run();
   tx.commit();
   return id;
 }
@@ -148,12 +149,13 @@ std::vector<OpenAttempt> StudyStore::openAttempts(int64_t study) {
   std::vector<OpenAttempt> out;
   while (q.step())
     out.push_back(
-        OpenAttempt{q.integer(0), q.text(1), q.text(2), q.text(3), q.text(4), q.text(6), q.text(7), int(q.integer(5))});
+        OpenAttempt{q.integer(0), q.text(1), q.text(2), attemptState(q.text(3)), q.text(4), q.text(6), q.text(7),
+                    int(q.integer(5))});
   return out;
 }
 
 void StudyStore::ingest(const std::string& point, int64_t attempt, const std::string& result_json,
-                        const std::map<std::string, double>& metrics, const std::vector<SeriesData>& series,
+                        const std::vector<std::pair<std::string, double>>& metrics, const std::vector<SeriesData>& series,
                         double wall_s, const std::string& engine_version, const std::string& engine_commit) {
   Transaction tx(db_);
   Statement clear_m = db_.prepare("DELETE FROM metrics WHERE point_id = ?1");

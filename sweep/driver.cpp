@@ -8,7 +8,9 @@
 #include <filesystem>
 
 #include "io/atomic_file.hpp"
+#include "io/run_result.hpp"
 #include "util/config_reader.hpp"
+#include "util/json_path.hpp"
 #include "ingest.hpp"
 #include "local_backend.hpp"
 #include "slurm_backend.hpp"
@@ -38,8 +40,93 @@ std::string hostName() {
 }
 
 bool shouldRun(const db::PointState& p, int max_attempts) {
-  return p.status == "pending" || (p.status == "failed" && p.failures < max_attempts);
+  return p.status == db::PointStatus::Pending || (p.status == db::PointStatus::Failed && p.failures < max_attempts);
 }
+
+namespace {
+
+/// Record the study and its expansion, and give every point its folder and scene.json.
+int64_t recordStudy(const StudySpec& spec, const std::vector<StudyPoint>& points, const std::string& study_file,
+                    const Workdir& wd, db::StudyStore& store) {
+  std::vector<db::PointRecord> records;
+  for (const auto& p : points) {
+    db::PointRecord r{p.id, p.scene.dump(), p.coords.dump(), {}};
+    for (const auto& col : db::indexedColumns()) r.columns.push_back(valueAt(p.scene, col.scene_path));
+    records.push_back(std::move(r));
+  }
+  const int64_t study = store.syncStudy(spec.name, spec.variant(), fs::absolute(study_file).string(),
+                                        spec.source.dump(), records);
+  for (const auto& p : points) {
+    const std::string dir = wd.pointDir(p.id);
+    fs::create_directories(dir);
+    if (!fs::exists(dir + "/scene.json")) writeFileAtomic(dir + "/scene.json", p.scene.dump(2) + "\n");
+  }
+  return study;
+}
+
+/// What an earlier driver left behind. Local attempts still open belong to a dead driver (we
+/// hold the driver lock, and engines die with their driver); their engines resume from the
+/// last checkpoint. A result written after the last ingest (the driver killed in between) is
+/// ingested, not re-run.
+void recover(int64_t study, const Workdir& wd, db::StudyStore& store) {
+  for (const auto& a : store.openAttempts(study)) {
+    if (a.backend != "local") continue;
+    if (hasResult(wd.pointDir(a.point_id))) ingestPoint(store, a.point_id, wd.pointDir(a.point_id), long(a.id));
+    else store.interruptAttempt(a.id, a.point_id, "driver stopped before the engine finished; resumes from its checkpoint");
+  }
+  for (const auto& p : store.points(study))
+    if (p.status != db::PointStatus::Done && p.status != db::PointStatus::Queued && hasResult(wd.pointDir(p.id)))
+      ingestPoint(store, p.id, wd.pointDir(p.id), 0);
+}
+
+/// Hand the points that should run to the backend; `busy` and `ran`: the driver's own time and
+/// the points it handled, for the overhead line.
+int dispatch(const DriverContext& ctx, double& busy, int& ran) {
+  if (ctx.opt.backend == "local") {
+    std::vector<db::PointState> todo;
+    for (const auto& p : ctx.store.points(ctx.study))
+      if (shouldRun(p, ctx.spec.max_attempts)) todo.push_back(p);
+    LocalStats st;
+    const int rc = runLocal(ctx, todo, st);
+    busy = st.driver_busy_s;
+    ran = st.done + st.failed + st.interrupted;
+    return rc;
+  }
+  SlurmStats st;
+  const int rc = runSlurm(ctx, st);
+  busy = st.driver_busy_s;
+  ran = st.done + st.failed;
+  return rc;
+}
+
+/// Count the points; name the done ones whose motion drew on energy no impact supplied (not
+/// only on a terminal: a log must say it too). Returns the number of failed points.
+int summarize(const DriverContext& ctx, size_t total, bool progress) {
+  int done = 0, failed = 0, other = 0, n_unphysical = 0;
+  std::string unphysical;
+  for (const auto& p : ctx.store.points(ctx.study)) {
+    if (p.status == db::PointStatus::Done) ++done;
+    else if (p.status == db::PointStatus::Failed) ++failed;
+    else ++other;
+    if (p.status != db::PointStatus::Done) continue;
+    const std::string text = ctx.store.resultJson(p.id);
+    if (!text.empty() && RunResult::fromJson(nlohmann::json::parse(text)).drewOnMissingEnergy())
+      unphysical += (n_unphysical++ ? " " : "") + p.id;
+  }
+  if (n_unphysical > 0)
+    std::fprintf(stderr,
+                 "sweep %s: warning: %d done point%s drew on energy the impact never supplied "
+                 "(run.internal_energy_deficit above run.energy_error; sweep results, column energy_deficit): %s; "
+                 "%s from a numerical instability\n",
+                 ctx.spec.name.c_str(), n_unphysical, n_unphysical == 1 ? "" : "s", unphysical.c_str(),
+                 n_unphysical == 1 ? "its crater comes" : "their craters come");
+  if (progress)
+    std::fprintf(stderr, "sweep %s: %d of %zu points done, %d failed, %d not finished (%s)\n", ctx.spec.name.c_str(),
+                 done, total, failed, other, ctx.wd.root().c_str());
+  return failed;
+}
+
+}  // namespace
 
 int runStudy(const std::string& study_file, const RunOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -58,82 +145,25 @@ int runStudy(const std::string& study_file, const RunOptions& o) {
   }
   db::Database db(wd.database());
   db::StudyStore store(db);
-  std::vector<db::PointRecord> records;
-  for (const auto& p : points) records.push_back({p.id, p.scene.dump(), p.coords.dump()});
-  const int64_t study = store.syncStudy(spec.name, spec.variant(), fs::absolute(study_file).string(),
-                                        spec.source.dump(), records);
-  for (const auto& p : points) {
-    const std::string dir = wd.pointDir(p.id);
-    fs::create_directories(dir);
-    if (!fs::exists(dir + "/scene.json")) writeFileAtomic(dir + "/scene.json", p.scene.dump(2) + "\n");
-  }
+  const int64_t study = recordStudy(spec, points, study_file, wd, store);
   if (o.retry_failed) {
     const int n = store.resetFailures(study);
     if (n > 0 && o.progress) std::fprintf(stderr, "sweep: %d failed points will run again (--retry-failed)\n", n);
   }
-
-  // ---- recovery: what an earlier driver left behind ----
-  // Local attempts still open belong to a dead driver (we hold the driver lock, and engines die
-  // with their driver); their engines resume from the last checkpoint.
-  for (const auto& a : store.openAttempts(study)) {
-    if (a.backend != "local") continue;
-    if (hasResult(wd.pointDir(a.point_id))) ingestPoint(store, a.point_id, wd.pointDir(a.point_id), long(a.id));
-    else store.interruptAttempt(a.id, a.point_id, "driver stopped before the engine finished; resumes from its checkpoint");
-  }
-  // A result written after the last ingest (the driver killed in between) is ingested, not re-run.
-  for (const auto& p : store.points(study))
-    if (p.status != "done" && p.status != "queued" && hasResult(wd.pointDir(p.id))) ingestPoint(store, p.id, wd.pointDir(p.id), 0);
-
-  DriverContext ctx{spec, wd, store, study, engine, hostName(), o};
-  int rc = 0;
+  recover(study, wd, store);
+  const DriverContext ctx{spec, wd, store, study, engine, hostName(), o};
   double busy = 0.0;
   int ran = 0;
-  if (o.backend == "local") {
-    std::vector<db::PointState> todo;
-    for (const auto& p : store.points(study))
-      if (shouldRun(p, spec.max_attempts)) todo.push_back(p);
-    LocalStats st;
-    rc = runLocal(ctx, todo, st);
-    busy = st.driver_busy_s;
-    ran = st.done + st.failed + st.interrupted;
-  } else {
-    SlurmStats st;
-    rc = runSlurm(ctx, st);
-    busy = st.driver_busy_s;
-    ran = st.done + st.failed;
-  }
-
-  int done = 0, failed = 0, other = 0;
-  std::string unphysical;  // done points whose motion drew on energy no impact supplied
-  int n_unphysical = 0;
-  for (const auto& p : store.points(study)) {
-    if (p.status == "done") ++done;
-    else if (p.status == "failed") ++failed;
-    else ++other;
-    if (p.status == "done" &&
-        store.metric(p.id, "run.internal_energy_deficit", 0.0) > store.metric(p.id, "run.energy_error", 0.0)) {
-      unphysical += (n_unphysical++ ? " " : "") + p.id;
-    }
-  }
-  // Not only on a terminal: a log must say it too (crater run's warning, Simulation::energyDeficit).
-  if (n_unphysical > 0)
+  const int rc = dispatch(ctx, busy, ran);
+  const int failed = summarize(ctx, points.size(), o.progress);
+  if (o.progress && ran > 0)
     std::fprintf(stderr,
-                 "sweep %s: warning: %d done point%s drew on energy the impact never supplied "
-                 "(run.internal_energy_deficit above run.energy_error; sweep results, column energy_deficit): %s; "
-                 "%s from a numerical instability\n",
-                 spec.name.c_str(), n_unphysical, n_unphysical == 1 ? "" : "s", unphysical.c_str(),
-                 n_unphysical == 1 ? "its crater comes" : "their craters come");
-  if (o.progress) {
-    std::fprintf(stderr, "sweep %s: %d of %zu points done, %d failed, %d not finished (%s)\n", spec.name.c_str(), done,
-                 points.size(), failed, other, wd.root().c_str());
-    if (ran > 0)
-      std::fprintf(stderr, "sweep %s: driver overhead %.1f ms per point (expand %.1f ms for %zu points, schedule and ingest %.1f ms per point)\n",
-                   spec.name.c_str(), 1e3 * (expand_s / double(points.size()) + busy / ran), 1e3 * expand_s,
-                   points.size(), 1e3 * busy / ran);
-  }
+                 "sweep %s: driver overhead %.1f ms per point (expand %.1f ms for %zu points, schedule and ingest %.1f "
+                 "ms per point)\n",
+                 spec.name.c_str(), 1e3 * (expand_s / double(points.size()) + busy / ran), 1e3 * expand_s,
+                 points.size(), 1e3 * busy / ran);
   if (rc != 0) return rc;
-  if (failed > 0) return 1;
-  return 0;
+  return failed > 0 ? 1 : 0;
 }
 
 }  // namespace crater::sweep

@@ -1,8 +1,9 @@
 #pragma once
 /// @file ingest.hpp
-/// @brief Turn a finished engine folder (result.json, energy.csv, profile.csv) into database
-/// rows: every number of result.json as a metric named by its path; energy.csv, profile.csv and
-/// probes.csv as series (the per-particle peak-acceleration and attenuation files stay in the folder).
+/// @brief Turn a finished engine folder into database rows: the result (io/run_result.hpp) and
+/// every number of it as a metric named by its path; energy.csv, profile.csv, probes.csv and
+/// crater_history.csv as series, the attenuation snapshot thinned to at most 4000 particles
+/// (the per-particle peak-acceleration map stays in the folder).
 #include <string>
 
 #include "study_store.hpp"

@@ -94,111 +94,142 @@ pid_t launch(const DriverContext& c, const std::string& dir, int threads, int64_
   return pid;
 }
 
-}  // namespace
+/// The local run of a list of points: engines started --jobs at a time, each exit recorded.
+class LocalRunner {
+ public:
+  LocalRunner(const DriverContext& c, const std::vector<db::PointState>& todo, LocalStats& stats)
+      : c_(c), stats_(stats), queue_(todo.begin(), todo.end()), total_(todo.size()),
+        jobs_(std::max(1, c.opt.jobs)),
+        threads_(c.opt.threads > 0 ? c.opt.threads : std::max(1, usableCores() / jobs_)),
+        show_(c.opt.progress && isatty(2)) {}
 
-int runLocal(const DriverContext& c, const std::vector<db::PointState>& todo, LocalStats& stats) {
-  const int jobs = std::max(1, c.opt.jobs);
-  const int threads = c.opt.threads > 0 ? c.opt.threads : std::max(1, usableCores() / jobs);
-  std::deque<db::PointState> queue(todo.begin(), todo.end());
-  std::map<pid_t, Running> running;
-  const size_t total = todo.size();
-  const bool show = c.opt.progress && isatty(2);
-  const auto t0 = std::chrono::steady_clock::now();
-
-  struct sigaction sa {};
-  sa.sa_handler = onStop;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = 0;  // no SA_RESTART: waitpid returns EINTR so the loop sees the flag
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-  struct sigaction al {};
-  al.sa_handler = onAlarm;
-  sigemptyset(&al.sa_mask);
-  sigaction(SIGALRM, &al, nullptr);
-  if (show) {
-    itimerval tv{{0, 500000}, {0, 500000}};
-    setitimer(ITIMER_REAL, &tv, nullptr);
+  int run() {
+    installSignals();
+    auto busy_since = std::chrono::steady_clock::now();
+    auto add_busy = [&] {
+      stats_.driver_busy_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - busy_since).count();
+    };
+    while (!queue_.empty() || !running_.empty()) {
+      while (!g_stop && running_.size() < size_t(jobs_) && !queue_.empty()) startNext();
+      if (g_stop && running_.empty()) break;
+      if (g_stop)
+        for (auto& [pid, r] : running_) kill(-pid, SIGTERM);
+      draw();
+      add_busy();
+      int st = 0;
+      const pid_t pid = waitpid(-1, &st, 0);
+      busy_since = std::chrono::steady_clock::now();
+      if (pid < 0) {
+        if (errno == EINTR) continue;
+        throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+      }
+      auto it = running_.find(pid);
+      if (it == running_.end()) continue;
+      const Running r = it->second;
+      running_.erase(it);
+      ended(r, st);
+    }
+    add_busy();
+    restoreSignals();
+    return g_stop ? 130 : 0;
   }
 
-  auto draw = [&] {
-    if (!show) return;
-    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const int ended = stats.done + stats.failed;
-    const double eta = ended > 0 ? el / ended * double(total - size_t(ended)) : 0.0;
-    std::fprintf(stderr, "\rsweep %s: %d/%zu done, %zu running, %d failed, %s elapsed%s%s   ", c.spec.name.c_str(),
-                 stats.done, total, running.size(), stats.failed, clock(el).c_str(), ended > 0 ? ", ETA " : "",
+ private:
+  const DriverContext& c_;
+  LocalStats& stats_;
+  std::deque<db::PointState> queue_;
+  std::map<pid_t, Running> running_;
+  const size_t total_;
+  const int jobs_, threads_;
+  const bool show_;
+  const std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+
+  void installSignals() {
+    struct sigaction sa {};
+    sa.sa_handler = onStop;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = 0;  // no SA_RESTART: waitpid returns EINTR so the loop sees the flag
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+    struct sigaction al {};
+    al.sa_handler = onAlarm;
+    sigemptyset(&al.sa_mask);
+    sigaction(SIGALRM, &al, nullptr);
+    if (show_) {
+      itimerval tv{{0, 500000}, {0, 500000}};  // redraw the progress line twice a second
+      setitimer(ITIMER_REAL, &tv, nullptr);
+    }
+  }
+
+  void restoreSignals() {
+    if (show_) {
+      itimerval off{};
+      setitimer(ITIMER_REAL, &off, nullptr);
+      draw();
+      std::fprintf(stderr, "\n");
+    }
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+  }
+
+  void draw() const {
+    if (!show_) return;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const int ended = stats_.done + stats_.failed;
+    const double eta = ended > 0 ? el / ended * double(total_ - size_t(ended)) : 0.0;
+    std::fprintf(stderr, "\rsweep %s: %d/%zu done, %zu running, %d failed, %s elapsed%s%s   ", c_.spec.name.c_str(),
+                 stats_.done, total_, running_.size(), stats_.failed, clock(el).c_str(), ended > 0 ? ", ETA " : "",
                  ended > 0 ? clock(eta).c_str() : "");
     std::fflush(stderr);
-  };
+  }
 
-  auto busy_since = std::chrono::steady_clock::now();
-  auto add_busy = [&] {
-    stats.driver_busy_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - busy_since).count();
-  };
-  while ((!queue.empty() || !running.empty())) {
-    while (!g_stop && running.size() < size_t(jobs) && !queue.empty()) {
-      db::PointState p = queue.front();
-      queue.pop_front();
-      db::AttemptInfo a;
-      a.backend = "local";
-      a.host = c.host;
-      a.engine_version = kVersion;
-      a.engine_commit = kCommit;
-      const int64_t attempt = c.store.beginAttempt(p.id, a);
-      const pid_t pid = launch(c, c.wd.pointDir(p.id), threads, attempt);
-      running[pid] = Running{p, attempt, std::chrono::steady_clock::now()};
-    }
-    if (g_stop && running.empty()) break;
-    if (g_stop) {
-      for (auto& [pid, r] : running) kill(-pid, SIGTERM);
-    }
-    draw();
-    add_busy();
-    int st = 0;
-    const pid_t pid = waitpid(-1, &st, 0);
-    busy_since = std::chrono::steady_clock::now();
-    if (pid < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
-    }
-    auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const Running r = it->second;
-    running.erase(it);
-    const std::string dir = c.wd.pointDir(r.point.id);
+  void startNext() {
+    db::PointState p = queue_.front();
+    queue_.pop_front();
+    db::AttemptInfo a;
+    a.backend = "local";
+    a.host = c_.host;
+    a.engine_version = kVersion;
+    a.engine_commit = kCommit;
+    const int64_t attempt = c_.store.beginAttempt(p.id, a);
+    const pid_t pid = launch(c_, c_.wd.pointDir(p.id), threads_, attempt);
+    running_[pid] = Running{p, attempt, std::chrono::steady_clock::now()};
+  }
+
+  /// Record how an engine ended: done (ingested), interrupted (by our stop, or a busy folder:
+  /// retried), or failed with the reason.
+  void ended(const Running& r, int st) {
+    const std::string dir = c_.wd.pointDir(r.point.id);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count();
     const std::string tail = fileTail(dir + "/engine.log", 4000);
     if (WIFEXITED(st) && WEXITSTATUS(st) == 0 && hasResult(dir)) {
-      ingestPoint(c.store, r.point.id, dir, long(r.attempt));
-      ++stats.done;
+      ingestPoint(c_.store, r.point.id, dir, long(r.attempt));
+      ++stats_.done;
     } else if (g_stop) {
-      c.store.interruptAttempt(r.attempt, r.point.id, "sweep run stopped by a signal; resumes from its checkpoint");
-      ++stats.interrupted;
+      c_.store.interruptAttempt(r.attempt, r.point.id, "sweep run stopped by a signal; resumes from its checkpoint");
+      ++stats_.interrupted;
     } else if (WIFEXITED(st) && WEXITSTATUS(st) == 3) {
       // The folder is locked by an engine of an earlier, killed driver that has not died yet.
-      c.store.interruptAttempt(r.attempt, r.point.id, "output folder busy; retried");
+      c_.store.interruptAttempt(r.attempt, r.point.id, "output folder busy; retried");
       std::this_thread::sleep_for(std::chrono::milliseconds(500));
-      queue.push_back(r.point);
+      queue_.push_back(r.point);
     } else {
       std::string reason;
-      if (WIFSIGNALED(st)) reason = "engine killed by signal " + std::to_string(WTERMSIG(st)) + " (" + strsignal(WTERMSIG(st)) + ")";
+      if (WIFSIGNALED(st))
+        reason = "engine killed by signal " + std::to_string(WTERMSIG(st)) + " (" + strsignal(WTERMSIG(st)) + ")";
       else if (WIFEXITED(st) && WEXITSTATUS(st) == 0) reason = "engine exited 0 but wrote no result.json";
       else reason = "engine exit " + std::to_string(WEXITSTATUS(st)) + ": " + lastLine(tail);
-      c.store.failAttempt(r.attempt, r.point.id, WIFEXITED(st) ? WEXITSTATUS(st) : -WTERMSIG(st), reason, tail, wall);
-      ++stats.failed;
-      if (!show) std::fprintf(stderr, "sweep: point %s failed: %s\n", r.point.id.c_str(), reason.c_str());
+      c_.store.failAttempt(r.attempt, r.point.id, WIFEXITED(st) ? WEXITSTATUS(st) : -WTERMSIG(st), reason, tail, wall);
+      ++stats_.failed;
+      if (!show_) std::fprintf(stderr, "sweep: point %s failed: %s\n", r.point.id.c_str(), reason.c_str());
     }
   }
-  add_busy();
-  if (show) {
-    itimerval off{};
-    setitimer(ITIMER_REAL, &off, nullptr);
-    draw();
-    std::fprintf(stderr, "\n");
-  }
-  signal(SIGINT, SIG_DFL);
-  signal(SIGTERM, SIG_DFL);
-  return g_stop ? 130 : 0;
+};
+
+}  // namespace
+
+int runLocal(const DriverContext& c, const std::vector<db::PointState>& todo, LocalStats& stats) {
+  return LocalRunner(c, todo, stats).run();
 }
 
 }  // namespace crater::sweep

@@ -98,125 +98,152 @@ std::vector<std::pair<std::pair<std::string, int>, std::string>> squeueTasks(con
   return tasks;
 }
 
-int runSlurm(const DriverContext& c, SlurmStats& stats) {
-  const std::string name = slurmJobName(c);
-  fs::create_directories(c.wd.slurmDir());
-  const std::string script = c.wd.slurmDir() + "/task.sh";
-  writeFileAtomic(script, kTaskScript);
-  fs::permissions(script, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read);
-  const bool show = c.opt.progress && isatty(2);
-  auto busy0 = std::chrono::steady_clock::now();
+namespace {
 
-  // ---- what is alive now ----
-  std::map<std::pair<std::string, int>, std::string> alive;
-  auto refresh = [&] {
-    alive.clear();
-    for (auto& [k, st] : squeueTasks(name)) alive[k] = st;
-  };
-  // Finalize open attempts whose task has left the queue: ingest, fail, or (never submitted)
-  // put back to pending. Returns how many are still alive.
-  auto finalizeEnded = [&] {
+/// One `sweep run --backend slurm`: what is alive, what ended, what to submit, the polling.
+class SlurmRunner {
+ public:
+  SlurmRunner(const DriverContext& c, SlurmStats& stats)
+      : c_(c), stats_(stats), name_(slurmJobName(c)), script_(c.wd.slurmDir() + "/task.sh"),
+        show_(c.opt.progress && isatty(2)) {}
+
+  int run() {
+    fs::create_directories(c_.wd.slurmDir());
+    writeFileAtomic(script_, kTaskScript);
+    fs::permissions(script_, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read);
+    busy0_ = std::chrono::steady_clock::now();
+    refresh();
+    finalizeEnded();
+    const std::vector<std::string> ids = pointsToSubmit();
+    const int chunk = maxArraySize();
+    for (size_t start = 0; start < ids.size(); start += size_t(chunk))
+      submit(std::vector<std::string>(ids.begin() + long(start),
+                                      ids.begin() + long(std::min(ids.size(), start + size_t(chunk)))),
+             start / size_t(chunk));
+    stats_.still_queued = poll();
+    return 0;
+  }
+
+ private:
+  const DriverContext& c_;
+  SlurmStats& stats_;
+  const std::string name_, script_;
+  const bool show_;
+  std::map<std::pair<std::string, int>, std::string> alive_;  ///< (tag, task) -> squeue state
+  std::chrono::steady_clock::time_point busy0_;
+
+  void refresh() {
+    alive_.clear();
+    for (auto& [k, st] : squeueTasks(name_)) alive_[k] = st;
+  }
+
+  /// Finalize open attempts whose task has left the queue: ingest, fail, or (never submitted)
+  /// put back to pending. Returns how many are still alive.
+  int finalizeEnded() {
     int live = 0;
-    for (const auto& a : c.store.openAttempts(c.study)) {
+    for (const auto& a : c_.store.openAttempts(c_.study)) {
       if (a.backend != "slurm") continue;
-      if (alive.count({a.slurm_tag, a.slurm_task})) {
+      if (alive_.count({a.slurm_tag, a.slurm_task})) {
         ++live;
         continue;
       }
-      const std::string dir = c.wd.pointDir(a.point_id);
+      const std::string dir = c_.wd.pointDir(a.point_id);
       const std::string exit_file = dir + "/slurm_exit." + a.slurm_tag;
       if (hasResult(dir)) {
-        ingestPoint(c.store, a.point_id, dir, long(a.id));
-        ++stats.done;
+        ingestPoint(c_.store, a.point_id, dir, long(a.id));
+        ++stats_.done;
       } else if (fs::exists(exit_file)) {
-        const std::string tail = fileTail(dir + "/engine.log", 4000);
         const int code = std::atoi(readFile(exit_file).c_str());
-        c.store.failAttempt(a.id, a.point_id, code, "array task exit " + std::to_string(code), tail, 0.0);
-        ++stats.failed;
+        c_.store.failAttempt(a.id, a.point_id, code, "array task exit " + std::to_string(code),
+                             fileTail(dir + "/engine.log", 4000), 0.0);
+        ++stats_.failed;
       } else if (a.slurm_job_id.empty()) {
-        c.store.interruptAttempt(a.id, a.point_id, "driver stopped before sbatch answered; resubmitted");
+        c_.store.interruptAttempt(a.id, a.point_id, "driver stopped before sbatch answered; resubmitted");
       } else {
-        c.store.failAttempt(a.id, a.point_id, -1,
-                            "array task " + a.slurm_job_id + "_" + std::to_string(a.slurm_task) +
-                                " left the queue without a result (cancelled, time limit or node failure)",
-                            fileTail(dir + "/engine.log", 4000), 0.0);
-        ++stats.failed;
+        c_.store.failAttempt(a.id, a.point_id, -1,
+                             "array task " + a.slurm_job_id + "_" + std::to_string(a.slurm_task) +
+                                 " left the queue without a result (cancelled, time limit or node failure)",
+                             fileTail(dir + "/engine.log", 4000), 0.0);
+        ++stats_.failed;
       }
     }
     return live;
-  };
-  refresh();
-  finalizeEnded();
-
-  // ---- submit what has no live task, in arrays of at most MaxArraySize ----
-  std::vector<std::string> ids;
-  {
-    // Points that became pending in finalizeEnded() are submitted as well.
-    const auto open = c.store.openAttempts(c.study);
-    std::set<std::string> busy;
-    for (const auto& a : open) busy.insert(a.point_id);
-    for (const auto& p : c.store.points(c.study))
-      if (!busy.count(p.id) && shouldRun(p, c.spec.max_attempts)) ids.push_back(p.id);
   }
-  const int chunk = maxArraySize();
-  for (size_t start = 0; start < ids.size(); start += size_t(chunk)) {
-    const std::vector<std::string> part(ids.begin() + long(start), ids.begin() + long(std::min(ids.size(), start + size_t(chunk))));
+
+  /// The points that should run and have no live task (points that became pending in
+  /// finalizeEnded() as well).
+  std::vector<std::string> pointsToSubmit() {
+    std::set<std::string> busy;
+    for (const auto& a : c_.store.openAttempts(c_.study)) busy.insert(a.point_id);
+    std::vector<std::string> ids;
+    for (const auto& p : c_.store.points(c_.study))
+      if (!busy.count(p.id) && shouldRun(p, c_.spec.max_attempts)) ids.push_back(p.id);
+    return ids;
+  }
+
+  /// One array job, recorded (with its queued attempts) before sbatch runs.
+  void submit(const std::vector<std::string>& part, size_t index) {
     const auto now = std::chrono::system_clock::now().time_since_epoch();
-    const std::string tag = name + "-" + std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(now).count()) +
-                            "-" + std::to_string(start / size_t(chunk));
-    const std::string list = c.wd.slurmDir() + "/" + tag + ".list";
+    const std::string tag = name_ + "-" + std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(now).count()) +
+                            "-" + std::to_string(index);
+    const std::string list = c_.wd.slurmDir() + "/" + tag + ".list";
     std::string text;
-    for (const auto& id : part) text += c.wd.pointDir(id) + "\n";
+    for (const auto& id : part) text += c_.wd.pointDir(id) + "\n";
     writeFileAtomic(list, text);
     db::AttemptInfo base;
-    base.host = c.host;
+    base.host = c_.host;
     base.engine_version = kVersion;
     base.engine_commit = kCommit;
-    c.store.recordSlurmSubmission(c.study, tag, name, list, part, base);
+    c_.store.recordSlurmSubmission(c_.study, tag, name_, list, part, base);
     std::string array = "0-" + std::to_string(part.size() - 1);
-    if (c.opt.max_parallel > 0) array += "%" + std::to_string(c.opt.max_parallel);
-    std::vector<std::string> argv = {"sbatch", "--parsable", "--job-name=" + name, "--array=" + array,
-                                     "--comment=" + tag, "--cpus-per-task=" + std::to_string(c.opt.cpus_per_task),
-                                     "--output=" + c.wd.slurmDir() + "/" + tag + "_%a.out",
-                                     "--export=ALL,CRATER_BIN=" + c.engine};
-    if (!c.opt.partition.empty()) argv.push_back("--partition=" + c.opt.partition);
-    argv.push_back(script);
+    if (c_.opt.max_parallel > 0) array += "%" + std::to_string(c_.opt.max_parallel);
+    std::vector<std::string> argv = {"sbatch", "--parsable", "--job-name=" + name_, "--array=" + array,
+                                     "--comment=" + tag, "--cpus-per-task=" + std::to_string(c_.opt.cpus_per_task),
+                                     "--output=" + c_.wd.slurmDir() + "/" + tag + "_%a.out",
+                                     "--export=ALL,CRATER_BIN=" + c_.engine};
+    if (!c_.opt.partition.empty()) argv.push_back("--partition=" + c_.opt.partition);
+    argv.push_back(script_);
     argv.push_back(list);
     std::string out;
     const int rc = capture(argv, out);
     if (rc != 0) {
-      for (const auto& a : c.store.openAttempts(c.study))
-        if (a.slurm_tag == tag) c.store.failAttempt(a.id, a.point_id, rc, "sbatch failed (exit " + std::to_string(rc) + ")", out, 0.0);
+      for (const auto& a : c_.store.openAttempts(c_.study))
+        if (a.slurm_tag == tag) c_.store.failAttempt(a.id, a.point_id, rc, "sbatch failed (exit " + std::to_string(rc) + ")", out, 0.0);
       throw std::runtime_error("sbatch failed with exit " + std::to_string(rc) + ": " + out);
     }
     const std::string job = out.substr(0, out.find_first_of(";\n"));
-    c.store.setSlurmJobId(tag, job);
-    stats.submitted += int(part.size());
-    if (!show && c.opt.progress)
-      std::fprintf(stderr, "sweep: submitted %zu points as array job %s (%s)\n", part.size(), job.c_str(), name.c_str());
+    c_.store.setSlurmJobId(tag, job);
+    stats_.submitted += int(part.size());
+    if (!show_ && c_.opt.progress)
+      std::fprintf(stderr, "sweep: submitted %zu points as array job %s (%s)\n", part.size(), job.c_str(), name_.c_str());
   }
 
-  // ---- poll until every attempt has ended ----
-  int live = 0;
-  for (;;) {
-    refresh();
-    live = finalizeEnded();
-    if (show) {
-      int pd = 0, r = 0;
-      for (auto& [k, st] : alive) (st == "PD" ? pd : r)++;
-      std::fprintf(stderr, "\rsweep %s (slurm %s): %d done, %d failed, %d queued, %d running   ", c.spec.name.c_str(),
-                   name.c_str(), stats.done, stats.failed, pd, r);
-      std::fflush(stderr);
+  /// Poll until every attempt has ended (or once, without --wait); returns those still alive.
+  int poll() {
+    int live = 0;
+    for (;;) {
+      refresh();
+      live = finalizeEnded();
+      if (show_) {
+        int pd = 0, r = 0;
+        for (auto& [k, st] : alive_) (st == "PD" ? pd : r)++;
+        std::fprintf(stderr, "\rsweep %s (slurm %s): %d done, %d failed, %d queued, %d running   ", c_.spec.name.c_str(),
+                     name_.c_str(), stats_.done, stats_.failed, pd, r);
+        std::fflush(stderr);
+      }
+      if (live == 0 || !c_.opt.wait) break;
+      stats_.driver_busy_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - busy0_).count();
+      std::this_thread::sleep_for(std::chrono::duration<double>(c_.opt.poll_s));
+      busy0_ = std::chrono::steady_clock::now();
     }
-    if (live == 0 || !c.opt.wait) break;
-    stats.driver_busy_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - busy0).count();
-    std::this_thread::sleep_for(std::chrono::duration<double>(c.opt.poll_s));
-    busy0 = std::chrono::steady_clock::now();
+    stats_.driver_busy_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - busy0_).count();
+    if (show_) std::fprintf(stderr, "\n");
+    return live;
   }
-  stats.driver_busy_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - busy0).count();
-  if (show) std::fprintf(stderr, "\n");
-  stats.still_queued = live;
-  return 0;
-}
+};
+
+}  // namespace
+
+int runSlurm(const DriverContext& c, SlurmStats& stats) { return SlurmRunner(c, stats).run(); }
 
 }  // namespace crater::sweep

@@ -1,5 +1,5 @@
 // Unit + behaviour: crater planning (issue 3). The predicted radius is the pi-scaling law of
-// MODEL.md 7 with the material's exponent; "radius": "auto" gives 1.5 x that (MODEL.md 8);
+// docs/model.md 7 with the material's exponent; "radius": "auto" gives 1.5 x that (docs/model.md 8);
 // a smaller target is refused unless allowed; the plan counts the particles the run builds and
 // lists the other models of the same scene (rz, the quarter, the half of an oblique impact).
 #include <gtest/gtest.h>
@@ -28,7 +28,7 @@ nlohmann::json referenceQuartz() {
 TEST(CraterPlan, PredictionIsThePiScalingLawWithTheExperimentalExponent) {
   const CraterPrediction p = predictCrater(parseScene(referenceQuartz()));
   ASSERT_TRUE(p.known) << p.why_unknown;
-  // MODEL.md 3, 4, 7: quartz a = -0.18, rho_t = 2200 (1 - 0.4), polycarbonate cylinder 1 cm x 1 cm.
+  // docs/model.md 3, 4, 7: quartz a = -0.18, rho_t = 2200 (1 - 0.4), polycarbonate cylinder 1 cm x 1 cm.
   const double a = -0.18, mu = -2 * a / (1 + a), b = (2 + mu - 2.0) / (3 * (2 + mu));
   const double rho_t = 2200 * 0.6, m_p = 1200 * M_PI * 0.005 * 0.005 * 0.01;
   const double R = p.C0 * std::pow(9.8 * 0.005 / 1e4, a) * std::pow(rho_t / 1200, b) * std::cbrt(m_p / rho_t);

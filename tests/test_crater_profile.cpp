@@ -1,4 +1,4 @@
-// Unit: the crater measurement of MODEL.md 6 on synthetic surfaces. The same axisymmetric crater
+// Unit: the crater measurement of docs/model.md 6 on synthetic surfaces. The same axisymmetric crater
 // sampled as 3d columns and as rz rings gives the same rim; a quarter of the 3d target gives the
 // full target's profile; loose grains resting here and there on the ejecta blanket (one in a
 // few dozen columns of a bin, from just outside the crest) do not move the rim, as they did when

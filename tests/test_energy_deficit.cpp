@@ -1,4 +1,4 @@
-// Physics: the stored elastic energy is the integral of p / rho^2 (MODEL.md 3 and 4), and a run
+// Physics: the stored elastic energy is the integral of p / rho^2 (docs/model.md 3 and 4), and a run
 // whose motion draws on energy it never had is flagged (run.internal_energy_deficit, a warning
 // from `crater run` and one from the sweep driver), while a sound impact is not.
 #include <gtest/gtest.h>

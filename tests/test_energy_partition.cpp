@@ -1,5 +1,5 @@
 // Unit: the energy partition (energy.csv's viscous_heat_J and deviatoric_work_J). The viscous and
-// deviatoric parts of u are integrated beside it (MODEL.md 1's Pi and S terms of du/dt); they
+// deviatoric parts of u are integrated beside it (docs/model.md 1's Pi and S terms of du/dt); they
 // must be those terms, sign-definite where the physics says so, and zero where the term is off.
 #include <gtest/gtest.h>
 
@@ -79,7 +79,7 @@ TEST(EnergyPartition, AllHeatIsViscousWhenNothingCarriesStressRZ) { expectAllHea
 
 TEST(EnergyPartition, ViscousHeatIsNonNegativeOnEveryParticle) {
   // In 3d each pair's viscous heating, -(m_j / 2) Pi (v_j - v_i) . grad_i W, is >= 0: Pi > 0 only
-  // for approaching pairs, and then (v_j - v_i) . grad_i W < 0 (MODEL.md 1).
+  // for approaching pairs, and then (v_j - v_i) . grad_i W < 0 (docs/model.md 1).
   const Particles P = strikeFor(testutil::plainConfig(0.002), 300);
   const EnergyBudget e = energyBudget(P, 0.0, 0.0, 0.0);
   EXPECT_GT(e.viscous_heat, 0.0);

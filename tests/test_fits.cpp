@@ -1,5 +1,5 @@
 // Unit: weighted least-squares power-law fits recover exact exponents and give correct standard
-// errors; the pi-scaling fit of MODEL.md 7 recovers a, mu, b = mu / (3 (2 + mu)) and C0.
+// errors; the pi-scaling fit of docs/model.md 7 recovers a, mu, b = mu / (3 (2 + mu)) and C0.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Unit: the Walton granular law of MODEL.md section 3.
+// Unit: the Walton granular law of docs/model.md section 3.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -108,7 +108,7 @@ void expectQuickImpact(const std::string& scene) {
   EXPECT_NEAR(hist.back()[1], R, 1e-9);
   EXPECT_NEAR(hist.back()[2], r["crater"]["depth_m"].get<double>(), 1e-9);
 
-  // Diagnostics (MODEL.md 6). The probes at 5 cm: the first motion is upward at 0.5 cm depth and
+  // Diagnostics (docs/model.md 6). The probes at 5 cm: the first motion is upward at 0.5 cm depth and
   // downward at 2.5 cm, as the reference study describes; the 7 and 9 cm probes lie outside
   // this 6 cm target and say so.
   const auto& d = r["diagnostics"];

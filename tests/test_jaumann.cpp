@@ -1,4 +1,4 @@
-// Unit: a rigidly rotating stressed body keeps its stress invariants (Jaumann rate, MODEL.md 1).
+// Unit: a rigidly rotating stressed body keeps its stress invariants (Jaumann rate, docs/model.md 1).
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>

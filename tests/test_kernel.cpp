@@ -1,4 +1,4 @@
-// Unit: Gaussian kernel normalisation and gradient (MODEL.md section 1), alone and in the SPH sums.
+// Unit: Gaussian kernel normalisation and gradient (docs/model.md section 1), alone and in the SPH sums.
 #include <gtest/gtest.h>
 
 #include <cmath>

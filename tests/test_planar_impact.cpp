@@ -150,7 +150,7 @@ void expectMatch(const Comparison& c, double speed_tol) {
 }  // namespace
 
 // The exact solution itself: the jump conditions hold, and the numbers an independent
-// calculation gives (MODEL.md 3 and 4; docs/validation.md, "Planar impact").
+// calculation gives (docs/model.md 3 and 4; docs/validation.md, "Planar impact").
 TEST(PlanarImpact, ExactSolutionSatisfiesTheJumpConditions) {
   const Material sand = testutil::quartz(), pc = testutil::polycarbonate();
   const PlanarImpactSolution s = planarImpact(pc, sand, 100.0);

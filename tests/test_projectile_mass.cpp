@@ -1,4 +1,4 @@
-// Unit: the projectile carries the scene's mass rho V (the m_p of the pi groups, MODEL.md 7),
+// Unit: the projectile carries the scene's mass rho V (the m_p of the pi groups, docs/model.md 7),
 // momentum and impact energy at every resolution and geometry, although the lattice points
 // inside a cylinder of radius r_p ~ h cover between 46% and 127% of its volume.
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // Physics: a plane P-wave in pre-compressed sand travels at the V_p of the granular law.
 //
 // With the Gaussian cut at 3h the kernel's gradient moment is 1 to 1e-3 and the wave must
-// travel at V_p within 5%. At the default 2h cut-off (MODEL.md 1) the moment is kappa = 0.849
+// travel at V_p within 5%. At the default 2h cut-off (docs/model.md 1) the moment is kappa = 0.849
 // on the lattice: continuity and momentum (plain gradient) each scale by kappa and the shear
 // stiffness (corrected strain rate) only through momentum, so the expected speed is
 // sqrt((kappa^2 K + kappa 4/3 G) / (K + 4/3 G)) V_p; that is asserted too (the measured effect

@@ -5,7 +5,8 @@
 
 #include <cmath>
 
-#include "study_report.hpp"
+#include "report/figures.hpp"
+#include "report/report_tables.hpp"
 #include "sweep_test_support.hpp"
 
 using namespace crater::sweep;
@@ -24,8 +25,9 @@ PointData member(const std::string& id, const std::string& of, int k, const std:
              {"resolution", {{"h", 0.005}}},
              {"target", {{"material", "quartz"}}},
              {"projectile", {{"speed", 100.0}}}};
-  p.result = {{"crater", {{"rim_radius_m", R_cm / 100}, {"depth_m", 0.03}, {"rim_found", true}}},
-              {"run", {{"t_end_s", 0.1}, {"wall_s", wall_s}, {"energy_error", 0.01 * k}}}};
+  p.result = crater::RunResult::fromJson(
+      {{"crater", {{"rim_radius_m", R_cm / 100}, {"depth_m", 0.03}, {"rim_found", true}}},
+       {"run", {{"t_end_s", 0.1}, {"wall_s", wall_s}, {"energy_error", 0.01 * k}}}});
   return p;
 }
 
@@ -65,7 +67,7 @@ TEST(ReportEnsemble, PoolsTheMembersOfEachPoint) {
   EXPECT_EQ(r[2][column("R_rim_sd_cm")], "");
   // A member without a rim (a crater filling the target) is counted but not averaged.
   std::vector<PointData> with_miss = pts;
-  with_miss[3].result["crater"]["rim_found"] = false;  // a2, the 6 cm rim
+  with_miss[3].result.crater.found = false;  // a2, the 6 cm rim
   const auto m = rows(with_miss);
   EXPECT_EQ(m[0][column("members")], "3");
   EXPECT_EQ(m[0][column("rim_found")], "2");
@@ -74,9 +76,9 @@ TEST(ReportEnsemble, PoolsTheMembersOfEachPoint) {
   EXPECT_EQ(r[0][column("V_app_mean_cm3")], "");
   std::vector<PointData> with_app = pts;
   for (size_t i : {0, 1}) {  // a0, a1: 30 and 40 cm^3 at 3.0 and 3.2 cm; a2 has none
-    with_app[i].result["crater"]["apparent_found"] = true;
-    with_app[i].result["crater"]["apparent_radius_m"] = 0.030 + 0.002 * double(i);
-    with_app[i].result["crater"]["apparent_volume_m3"] = (30.0 + 10.0 * double(i)) * 1e-6;
+    with_app[i].result.crater.apparent_found = true;
+    with_app[i].result.crater.apparent_radius = 0.030 + 0.002 * double(i);
+    with_app[i].result.crater.apparent_volume = (30.0 + 10.0 * double(i)) * 1e-6;
   }
   const auto a = rows(with_app);
   EXPECT_EQ(a[0][column("R_app_mean_cm")], "3.100");
@@ -107,7 +109,8 @@ TEST(ReportEnsemble, ReplicatesOfOneSpeedAreNotAVelocitySeries) {
     p.scene["gravity"] = 9.8;
     p.scene["target"] = {{"material", "quartz"}, {"porosity", 0.4}, {"poisson", 0.25}};
     p.scene["projectile"] = {{"material", "polycarbonate"}, {"radius", 0.005}, {"speed", 100.0 + k * 1e-12}};
-    p.result["projectile"] = {{"mass_kg", 9.4e-4}, {"modelled_fraction", 1.0}};
+    p.result.projectile.mass_kg = 9.4e-4;
+    p.result.projectile.modelled_fraction = 1.0;
     pts.push_back(p);
   }
   const Table t = reportTable("scaling", pts);
@@ -166,9 +169,9 @@ TEST(ReportEnsemble, ASweptStudyWithReplicatesReportsOneRowPerPoint) {
 
 TEST(ReportRuns, ShowsTheApparentCraterWhereTheResultHasIt) {
   std::vector<PointData> pts = {member("a0", "", 0, "rz", 4.0, 10), member("b0", "", 0, "3d", 5.0, 100)};
-  pts[0].result["crater"]["apparent_found"] = true;
-  pts[0].result["crater"]["apparent_radius_m"] = 0.0385;
-  pts[0].result["crater"]["apparent_volume_m3"] = 34.9e-6;
+  pts[0].result.crater.apparent_found = true;
+  pts[0].result.crater.apparent_radius = 0.0385;
+  pts[0].result.crater.apparent_volume = 34.9e-6;
   const Table t = reportTable("runs", pts);
   auto col = [&](const std::string& n) { return size_t(std::find(t.header.begin(), t.header.end(), n) - t.header.begin()); };
   ASSERT_EQ(t.rows.size(), 2u);
@@ -192,10 +195,11 @@ TEST(ReportScaling, FitsTheApparentRadiusToo) {
     p.scene["gravity"] = 9.8;
     p.scene["target"] = {{"material", "quartz"}, {"porosity", 0.4}, {"poisson", 0.25}};
     p.scene["projectile"] = {{"material", "polycarbonate"}, {"radius", 0.005}, {"speed", speeds[k]}};
-    p.result["projectile"] = {{"mass_kg", 9.4e-4}, {"modelled_fraction", 1.0}};
+    p.result.projectile.mass_kg = 9.4e-4;
+    p.result.projectile.modelled_fraction = 1.0;
     if (k < 3) {
-      p.result["crater"]["apparent_found"] = true;
-      p.result["crater"]["apparent_radius_m"] = 0.03 * std::pow(speeds[k] / 100.0, 0.4);
+      p.result.crater.apparent_found = true;
+      p.result.crater.apparent_radius = 0.03 * std::pow(speeds[k] / 100.0, 0.4);
     }
     pts.push_back(p);
   }

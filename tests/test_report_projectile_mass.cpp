@@ -1,11 +1,12 @@
-// Unit: the pi groups of a report use the whole projectile's mass (MODEL.md 7), for results of
+// Unit: the pi groups of a report use the whole projectile's mass (docs/model.md 7), for results of
 // this engine (projectile.modelled_fraction recorded) and for older results of symmetric runs,
 // which held the modelled part's mass only (a quarter for "3d/4": pi_R 4^(1/3) too large).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "study_report.hpp"
+#include "report/figures.hpp"
+#include "report/report_tables.hpp"
 
 using namespace crater::sweep;
 
@@ -21,11 +22,12 @@ PointData point(bool quarter, bool old_result, double speed, double R) {
              {"target", {{"material", "quartz"}, {"porosity", 0.4}, {"poisson", 0.25}}},
              {"projectile", {{"material", "polycarbonate"}, {"radius", 0.005}, {"speed", speed}}}};
   const double fraction = quarter ? 0.25 : 1.0;
-  p.result = {{"crater", {{"rim_radius_m", R}, {"rim_found", true}}}};
+  nlohmann::json r = {{"crater", {{"rim_radius_m", R}, {"rim_found", true}}}};
   if (old_result)
-    p.result["projectile"] = {{"mass_kg", m * fraction}};
+    r["projectile"] = {{"mass_kg", m * fraction}};
   else
-    p.result["projectile"] = {{"mass_kg", m}, {"modelled_fraction", fraction}};
+    r["projectile"] = {{"mass_kg", m}, {"modelled_fraction", fraction}};
+  p.result = crater::RunResult::fromJson(r);
   return p;
 }
 }  // namespace

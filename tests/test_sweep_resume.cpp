@@ -147,7 +147,7 @@ TEST(SweepResume, KilledDriverAndEngineLoseAndDuplicateNothing) {
   EXPECT_EQ(std::count(runs.output.begin(), runs.output.end(), '\n'), 5) << runs.output;  // header + 4 runs
   const auto scaling = runCommand(base + " --table scaling --format csv");
   ASSERT_EQ(scaling.status, 0) << scaling.output;
-  // One row per material; b (column 6) equals mu / (3 (2 + mu)) (column 7), MODEL.md 7.
+  // One row per material; b (column 6) equals mu / (3 (2 + mu)) (column 7), docs/model.md 7.
   std::istringstream rows(scaling.output);
   std::string line;
   std::getline(rows, line);

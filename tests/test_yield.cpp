@@ -1,4 +1,4 @@
-// Unit: radial return of Drucker-Prager and von Mises (MODEL.md section 2).
+// Unit: radial return of Drucker-Prager and von Mises (docs/model.md section 2).
 #include <gtest/gtest.h>
 
 #include <cmath>

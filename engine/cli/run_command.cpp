@@ -27,7 +27,7 @@ void warnCoarseProjectile(const Scene& s) {
   if (!s.projectile.present || s.h < s.projectile.radius) return;
   std::fprintf(stderr,
                "crater: warning: resolution.h = %g m is not below projectile.radius = %g m: the crater radius does "
-               "not converge at this resolution (MODEL.md 8)%s\n",
+               "not converge at this resolution (docs/model.md 8)%s\n",
                s.h, s.projectile.radius,
                s.projectile.angle_deg != 90.0 && s.kernel_correction && s.correct_projectile
                    ? "; an oblique projectile this coarse, with numerics.kernel_correction = true, makes energy "
@@ -67,22 +67,18 @@ int runRun(const RunOptions& o) {
   ro.threads = o.threads;
   ro.progress = !o.quiet;
   ro.resume = o.resume;
-  const auto res = sim.run(ro);
-  // Motion that drew on energy the run never had (Simulation::energyDeficit), beyond what the
-  // budget's own error can hide, is an instability: the crater of such a run is not physics.
-  const double deficit = res["run"]["internal_energy_deficit"].get<double>();
-  if (deficit > res["run"]["energy_error"].get<double>())
+  const RunResult res = sim.run(ro);
+  if (res.drewOnMissingEnergy())
     std::fprintf(stderr,
                  "crater: warning: the internal energy fell %.3g%% of the impact energy below the stored elastic "
                  "energy (run.internal_energy_deficit): the kinetic energy came from a numerical instability, not "
                  "from the impact; do not use this crater (seen in oblique impacts with the corrected gradient in "
                  "the projectile's stress rate, numerics.kernel_correction = true; docs/validation.md)\n",
-                 100.0 * deficit);
+                 100.0 * res.run.internal_energy_deficit);
   if (!o.quiet)
-    std::printf("R_rim = %.4g m, d_c = %.4g m, %ld particles, %ld steps, %.3g s wall, energy error %.3g%%\n",
-                res["crater"]["rim_radius_m"].get<double>(), res["crater"]["depth_m"].get<double>(),
-                long(res["run"]["particles"].get<size_t>()), res["run"]["steps"].get<long>(),
-                res["run"]["wall_s"].get<double>(), 100.0 * res["run"]["energy_error"].get<double>());
+    std::printf("R_rim = %.4g m, d_c = %.4g m, %zu particles, %ld steps, %.3g s wall, energy error %.3g%%\n",
+                res.crater.rim_radius, res.crater.depth, res.run.particles, res.run.steps, res.run.wall_s,
+                100.0 * res.run.energy_error);
   return 0;
 }
 

@@ -189,6 +189,21 @@ void flatten(const json& j, const std::string& prefix, std::vector<std::pair<std
   }
 }
 
+json scalingJson(const ScalingResult& s) {
+  return {{"material", s.material}, {"target_density_kg_m3", s.target_density},
+          {"projectile_density_kg_m3", s.projectile_density}, {"pi_2", s.pi_2}, {"pi_4", s.pi_4},
+          {"pi_R", s.pi_R}, {"pi_R_apparent", s.pi_R_apparent}, {"experiment_a", s.experiment_a}};
+}
+
+ScalingResult readScaling(const json& j) {
+  ScalingResult s;
+  s.known = j.is_object();
+  get(j, "material", s.material); get(j, "target_density_kg_m3", s.target_density);
+  get(j, "projectile_density_kg_m3", s.projectile_density); get(j, "pi_2", s.pi_2); get(j, "pi_4", s.pi_4);
+  get(j, "pi_R", s.pi_R); get(j, "pi_R_apparent", s.pi_R_apparent); get(j, "experiment_a", s.experiment_a);
+  return s;
+}
+
 }  // namespace
 
 json RunResult::toJson() const {
@@ -202,6 +217,7 @@ json RunResult::toJson() const {
   res["run"] = runJson(run);
   res["energy"] = {{"kinetic_fraction", energy.kinetic}, {"internal_fraction", energy.internal},
                    {"viscous_heat_fraction", energy.viscous_heat}, {"deviatoric_work_fraction", energy.deviatoric_work}};
+  if (scaling.known) res["scaling"] = scalingJson(scaling);
   if (has_diagnostics) res["diagnostics"] = diagnosticsJson(diagnostics);
   return res;
 }
@@ -220,6 +236,7 @@ RunResult RunResult::fromJson(const json& j) {
   const json& en = sub(j, "energy");
   get(en, "kinetic_fraction", r.energy.kinetic); get(en, "internal_fraction", r.energy.internal);
   get(en, "viscous_heat_fraction", r.energy.viscous_heat); get(en, "deviatoric_work_fraction", r.energy.deviatoric_work);
+  r.scaling = readScaling(sub(j, "scaling"));
   r.has_diagnostics = sub(j, "diagnostics").is_object();
   if (r.has_diagnostics) r.diagnostics = readDiagnostics(j["diagnostics"]);
   return r;

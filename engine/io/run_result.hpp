@@ -51,6 +51,19 @@ struct EnergyFractions {
   double kinetic = kMissing, internal = kMissing, viscous_heat = kMissing, deviatoric_work = kMissing;
 };
 
+/// The pi groups of the run's crater (docs/model.md 7), computed where the material
+/// laws are known, so that a report needs no material library (a scene's own "materials" count).
+struct ScalingResult {
+  bool known = false;                    ///< false for an unstruck target
+  std::string material;                  ///< the target material's library name
+  double target_density = kMissing;      ///< rho_t: reference density rho_0 at the target's porosity [kg/m^3]
+  double projectile_density = kMissing;  ///< rho_p [kg/m^3]
+  double pi_2 = kMissing, pi_4 = kMissing;
+  double pi_R = kMissing;                ///< of R_rim, when a rim was found
+  double pi_R_apparent = kMissing;       ///< of the apparent radius, when found
+  double experiment_a = kMissing;        ///< the material's laboratory exponent a, where its entry has one
+};
+
 struct RunResult {
   std::string engine_version, engine_commit;
   nlohmann::json scene;        ///< the resolved scene (Scene::resolved)
@@ -60,6 +73,7 @@ struct RunResult {
   ProjectileResult projectile;
   RunInfo run;
   EnergyFractions energy;
+  ScalingResult scaling;
   bool has_diagnostics = false;
   DiagnosticsResult diagnostics;
 
@@ -68,6 +82,9 @@ struct RunResult {
   /// Every number of the result (booleans as 0/1) by its dotted path in result.json, in a
   /// fixed order: the metrics the sweep stores.
   std::vector<std::pair<std::string, double>> metrics() const;
+  /// Motion drew on energy the run never had, beyond what the budget's own error can hide: an
+  /// instability, not physics (EnergyLog::deficit). The one place this rule lives.
+  bool drewOnMissingEnergy() const { return run.internal_energy_deficit > run.energy_error; }
 };
 
 }  // namespace crater

@@ -1,6 +1,6 @@
 #pragma once
 /// @file linear_elastic.hpp
-/// @brief Linear-elastic pressure p = K (rho/rho_ref - 1) for the projectile, MODEL.md section 4.
+/// @brief Linear-elastic pressure p = K (rho/rho_ref - 1) for the projectile, docs/model.md section 4.
 #include <cmath>
 
 namespace crater {

@@ -20,7 +20,7 @@ struct Material {
   DruckerPrager dp{0.0};
   VonMises vm{0.0};
   double grain_bulk_modulus = 0.0;  ///< informational (granular)
-  /// Gravity-regime pi-scaling of the crater radius, pi_R = C0 pi_2^a pi_4^b (MODEL.md 7), used
+  /// Gravity-regime pi-scaling of the crater radius, pi_R = C0 pi_2^a pi_4^b (docs/model.md 7), used
   /// only to plan a scene (predicted crater, target size), never by the solver.
   struct CraterScaling {
     bool known = false;

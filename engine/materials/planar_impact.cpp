@@ -25,8 +25,8 @@ ShockState uniaxialState(const Material& m, double x, double kappa) {
   // Continuity carries the kernel moment: d ln rho = kappa d ln x (the kinematic compression).
   s.density = m.referenceDensity() * std::pow(x, kappa);
   s.pressure = m.pressure(s.density);
-  // The Hooke rate with the corrected strain rate: dS_zz = (4/3) G d ln x (docs/model.md,
-  // "Stress"). The yield return caps sqrt(J2) = (sqrt(3)/2) |S_zz| at Y(p) (MODEL.md 2).
+  // The Hooke rate with the corrected strain rate: dS_zz = (4/3) G d ln x (docs/model.md
+  // 1). The yield return caps sqrt(J2) = (sqrt(3)/2) |S_zz| at Y(p) (docs/model.md 2).
   double elastic = 0.0;
   if (m.kind == MaterialKind::Granular) {
     // G = g K and dp = kappa K d ln x, so the elastic path gives (4/3) g p / kappa; the cap

@@ -3,7 +3,7 @@
 /// @brief The exact solution of a planar impact of a slab on a half-space of another material,
 /// both at rest at their reference density (no gravity): one shock into each body, matched at
 /// the contact (equal longitudinal stress, equal velocity). The stress of each law in uniaxial
-/// strain follows the model's own stress path (docs/model.md, "Planar impact"): pressure from
+/// strain follows the model's own stress path (docs/model.md 9): pressure from
 /// the equation of state, the deviatoric part from the Hooke rate with the yield return.
 ///
 /// `kappa` is the gradient moment of a truncated SPH kernel (1 for the exact solution): the

@@ -1,6 +1,6 @@
 #pragma once
 /// @file walton_granular.hpp
-/// @brief Hertzian (Walton) granular equation of state for dry sand, MODEL.md section 3.
+/// @brief Hertzian (Walton) granular equation of state for dry sand, docs/model.md section 3.
 #include <cmath>
 
 namespace crater {
@@ -17,7 +17,7 @@ struct WaltonGranular {
 
   double rho0() const { return (1.0 - phi0) * rho_s; }
 
-  /// Shear-stiffness parameter s_t from the target Poisson ratio (MODEL.md 3).
+  /// Shear-stiffness parameter s_t from the target Poisson ratio (docs/model.md 3).
   double s_t() const {
     return 0.5 * ((2.0 - nu_s) / (1.0 - nu_s)) * ((1.0 - 4.0 * nu_t) / (1.0 + nu_t));
   }

@@ -1,6 +1,6 @@
 #pragma once
 /// @file yield.hpp
-/// @brief Radial-return yield of the deviatoric stress, MODEL.md section 2:
+/// @brief Radial-return yield of the deviatoric stress, docs/model.md section 2:
 /// Drucker-Prager Y = min(Y0 + f p, Ymax) for sand, von Mises (constant Y) for the projectile.
 #include <Eigen/Core>
 #include <cmath>

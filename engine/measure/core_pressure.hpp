@@ -1,7 +1,7 @@
 #pragma once
 /// @file core_pressure.hpp
-/// @brief The isobaric core: the peak pressure within l <= r_p of the impact point (docs/model.md,
-/// "What is measured"), fitted across a velocity series by the report.
+/// @brief The isobaric core: the peak pressure within l <= r_p of the impact point (docs/model.md
+/// 6), fitted across a velocity series by the report.
 #include "measure/strike_state.hpp"
 #include "materials/material.hpp"
 

@@ -101,7 +101,7 @@ SurfaceProfile surfaceProfile(const Particles& P, const std::vector<int>& neighb
   prof.bin = o.bin;
   const size_t nb = size_t(std::ceil(o.r_max / o.bin));
   // The surface of a radial bin is the median of the tops of the columns whose centres lie in it
-  // (MODEL.md 6: z_s(r), the profile of a typical cut through the crater). In rz a bin is one
+  // (docs/model.md 6: z_s(r), the profile of a typical cut through the crater). In rz a bin is one
   // column of rings, already the azimuthal average. In 3d a bin at radius r holds ~2 pi r / h
   // columns (a quarter of that in a quarter target); their highest top is an extreme-value
   // statistic that rises with the number of columns, so with r and with resolution: on the
@@ -170,7 +170,7 @@ CraterMetrics measureCrater(const SurfaceProfile& initial, const SurfaceProfile&
   if (cnt == 0) return m;
   level /= cnt;
   measureApparentCrater(fin, level, m);
-  // Highest point of the rim (MODEL.md 6): going outward from the crater's interior (below the
+  // Highest point of the rim (docs/model.md 6): going outward from the crater's interior (below the
   // pre-impact level), the first maximum above the level whose outer flank then falls by at
   // least half its height above the level. A higher bump further out is landed ejecta, not the
   // rim (the reference rz run has a 5.0 mm ejecta ring at 7.1 cm beyond a 3.6 mm rim at 4.5 cm,

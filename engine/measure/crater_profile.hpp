@@ -1,6 +1,6 @@
 #pragma once
 /// @file crater_profile.hpp
-/// @brief Crater measurement, MODEL.md section 6: the surface profile z_s(r) of target material
+/// @brief Crater measurement, docs/model.md section 6: the surface profile z_s(r) of target material
 /// (airborne particles excluded), rim radius R_rim, depth d_c and rim height.
 #include <vector>
 

@@ -11,7 +11,7 @@ void ImpactDiagnostics::configure(const Scene& s, const Material& target, const 
   h_ = s.h;
   const double r_p = s.projectile.present ? s.projectile.radius : 0.005;
   const auto& g = target.granular;
-  // P_0 = rho_0 g r_p (docs/model.md, "What is measured"); c_s0 is taken as V_p at P_0.
+  // P_0 = rho_0 g r_p (docs/model.md 6); c_s0 is taken as V_p at P_0.
   P0_ = std::max(g.rho0() * s.gravity * r_p, 1e-12);
   cs0_ = g.vp(P0_);
   const double wall = wallThickness(s);

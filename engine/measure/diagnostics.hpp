@@ -1,7 +1,6 @@
 #pragma once
 /// @file diagnostics.hpp
-/// @brief What the reference study measured besides the crater (docs/model.md, "What is
-/// measured"): seismic probes, the signed peak vertical acceleration map, pressure attenuation
+/// @brief What the reference study measured besides the crater (docs/model.md 6): seismic probes, the signed peak vertical acceleration map, pressure attenuation
 /// when the shock reaches the container with the peak-pressure envelope beside it, and the
 /// isobaric-core peak pressure. Each is its own recorder; this holds them and the struck state
 /// they share, steps them after every time step and saves them with checkpoints.

@@ -46,7 +46,7 @@ inline EnergyBudget energyBudget(const Particles& P, double g, double t, double 
 
 /// Elastic energy per unit mass stored in a state of density rho and deviatoric stress S,
 /// relative to the unstressed material: the volumetric part, the integral of p / rho^2 d rho
-/// from the reference density (MODEL.md 3 and 4), plus S : S / (4 G rho) for the shear. The
+/// from the reference density (docs/model.md 3 and 4), plus S : S / (4 G rho) for the shear. The
 /// granular law's integral by 8-point Gauss-Legendre on [rho_0, rho] (its integrand grows as
 /// (rho - rho_0)^(3/2), so that rule is within 1e-5 of it); the linear-elastic one in closed form.
 inline double storedElasticEnergyPerMass(const Material& mat, double rho, const Mat3& S) {

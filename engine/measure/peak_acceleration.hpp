@@ -2,7 +2,7 @@
 /// @file peak_acceleration.hpp
 /// @brief The map of each target particle's signed peak vertical acceleration (upward near the
 /// surface, downward deeper), and its peak magnitude 0.5 cm deep against distance / R_rim with
-/// a power-law fit (docs/model.md, "What is measured").
+/// a power-law fit (docs/model.md 6).
 #include <array>
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file seismic_probes.hpp
-/// @brief The seismic probes of docs/model.md "What is measured": vertical and radial
+/// @brief The seismic probes of docs/model.md 6: vertical and radial
 /// acceleration histories at points below the surface (every depth x every distance, on the +x
 /// axis), their peaks and first motion.
 #include <string>

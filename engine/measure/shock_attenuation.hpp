@@ -1,6 +1,6 @@
 #pragma once
 /// @file shock_attenuation.hpp
-/// @brief Pressure attenuation (docs/model.md, "What is measured"): the particle pressures
+/// @brief Pressure attenuation (docs/model.md 6): the particle pressures
 /// against l / r_p at the moment the shock reaches the container, fitted to
 /// P/P_0 = 10^B (l/r_p)^(-alpha); beside it, the peak-pressure envelope (each particle's
 /// largest pressure rise), which depends on no threshold or snapshot time.

@@ -33,7 +33,7 @@ Simulation::Simulation(Scene scene)
 
 // ---- the run, top-down ----
 
-nlohmann::json Simulation::run(const RunOptions& o) {
+RunResult Simulation::run(const RunOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   attempt_start_ = std::chrono::steady_clock::now();
   std::filesystem::create_directories(o.out_dir);
@@ -65,7 +65,7 @@ nlohmann::json Simulation::run(const RunOptions& o) {
   const RunResult result = makeResult(cm, wall);
   writeRunOutputs(o.out_dir, result, outputTables(fin));
   std::filesystem::remove(ckpt);  // the result is final; the checkpoint is no longer needed
-  return result.toJson();
+  return result;
 }
 
 void Simulation::prepareTarget() {

@@ -33,12 +33,12 @@ class Simulation {
  public:
   explicit Simulation(Scene scene);
 
-  /// The whole pipeline; writes the outputs and returns result.json's content.
-  nlohmann::json run(const RunOptions& o);
+  /// The whole pipeline; writes the outputs and returns the result (result.json's content).
+  RunResult run(const RunOptions& o);
 
   // ---- the stages of run(), in order (tests call them one by one) ----
   /// Build the target in its lithostatic state and let it settle under gravity with damping
-  /// (docs/model.md, "Initial state"), then zero velocities and internal energy. Settle time and
+  /// (docs/model.md 5), then zero velocities and internal energy. Settle time and
   /// damping rate are automatic unless the scene gives run.settle_time.
   void prepareTarget();
   /// Add the projectile (if the scene has one) and start the clock and the recorders at t = 0.
@@ -117,6 +117,7 @@ class Simulation {
   void snapshot(const std::string& dir, int k);
   // simulation_result.cpp
   RunResult makeResult(const CraterMetrics& cm, double wall) const;
+  ScalingResult scalingOf(const RunResult& res) const;
   NamedTables outputTables(const SurfaceProfile& final_profile) const;
   // simulation_checkpoint.cpp
   void saveState(BinaryWriter& w) const;

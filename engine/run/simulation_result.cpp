@@ -3,11 +3,35 @@
 
 #include <cmath>
 
+#include "pi_scaling.hpp"
 #include "run/simulation.hpp"
 #include "scene/setup.hpp"
 #include "version.hpp"
 
 namespace crater {
+
+ScalingResult Simulation::scalingOf(const RunResult& res) const {
+  ScalingResult s;
+  if (!scene_.projectile.present) return s;
+  const Material& t = materials_[kTargetMaterial];
+  s.known = true;
+  s.material = t.name;
+  s.target_density = t.referenceDensity();
+  s.projectile_density = materials_[kProjectileMaterial].referenceDensity();
+  if (t.crater_scaling.known) s.experiment_a = t.crater_scaling.a;
+  const auto& p = scene_.projectile;
+  if (!(p.speed > 0.0)) return s;
+  auto groups = [&](double R) {
+    return analysis::piGroups(R, s.target_density, res.projectile.mass_kg, scene_.gravity, p.radius, p.speed,
+                              s.projectile_density);
+  };
+  const analysis::PiGroups g = groups(res.crater.rim_radius);
+  s.pi_2 = g.pi_2;
+  s.pi_4 = g.pi_4;
+  if (res.crater.found) s.pi_R = g.pi_R;
+  if (res.crater.apparent_found) s.pi_R_apparent = groups(res.crater.apparent_radius).pi_R;
+  return s;
+}
 
 RunResult Simulation::makeResult(const CraterMetrics& cm, double wall) const {
   RunResult res;
@@ -62,6 +86,7 @@ RunResult Simulation::makeResult(const CraterMetrics& cm, double wall) const {
   const EnergyBudget& last = energy_.records().back();
   const double e_imp = impact > 0.0 ? impact : 1.0;
   res.energy = {last.kinetic / e_imp, last.internal / e_imp, last.viscous_heat / e_imp, last.deviatoric_work / e_imp};
+  res.scaling = scalingOf(res);
   res.has_diagnostics = true;
   res.diagnostics = diag_.finish(cm);
   return res;

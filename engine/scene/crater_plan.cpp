@@ -34,7 +34,7 @@ nlohmann::json particlesAndCost(const Scene& s) {
     c = std::max(c, pm.elastic.vp());
   }
   const double speed = s.projectile.present ? s.projectile.speed : 0.0;
-  // The Courant step of MODEL.md 1 with the fastest signal at the start (usually the
+  // The Courant step of docs/model.md 1 with the fastest signal at the start (usually the
   // projectile's elastic wave); viscosity shortens it for a while after contact.
   const double dt = s.run.cfl * s.h / (c + speed);
   const double steps = s.run.end_time / dt;
@@ -119,13 +119,13 @@ nlohmann::json planScene(const Scene& s) {
   }
   const double need = p.known ? kTargetOverCrater * p.radius : 0.0;
   j["checks"] = nlohmann::json::array();
-  j["checks"].push_back({{"check", "target radius >= 1.5 x predicted crater radius (MODEL.md 8)"},
+  j["checks"].push_back({{"check", "target radius >= 1.5 x predicted crater radius (docs/model.md 8)"},
                          {"value_m", s.target.radius},
                          {"needed_m", need},
                          {"ok", p.known ? s.target.radius >= need : true},
                          {"allowed_small", s.run.allow_small_target}});  // the caller may add crater_run_refuses
   if (s.projectile.present)
-    j["checks"].push_back({{"check", "h below the projectile radius (MODEL.md 8)"},
+    j["checks"].push_back({{"check", "h below the projectile radius (docs/model.md 8)"},
                            {"value_m", s.h},
                            {"needed_m", s.projectile.radius},
                            {"ok", s.h < s.projectile.radius}});

@@ -1,7 +1,7 @@
 #pragma once
 /// @file crater_prediction.hpp
-/// @brief The crater radius that gravity-regime pi-scaling predicts for a scene (MODEL.md 7) and
-/// the target size it needs (MODEL.md 8). Used by "radius": "auto", by the too-small-target
+/// @brief The crater radius that gravity-regime pi-scaling predicts for a scene (docs/model.md 7) and
+/// the target size it needs (docs/model.md 8). Used by "radius": "auto", by the too-small-target
 /// check and by `crater plan`; never by the solver.
 #include <string>
 
@@ -19,7 +19,7 @@ struct CraterPrediction {
   double radius = 0;      ///< predicted crater (rim) radius [m]
 };
 
-/// The target radius MODEL.md 8 asks for: 1.5 x the crater radius.
+/// The target radius docs/model.md 8 asks for: 1.5 x the crater radius.
 constexpr double kTargetOverCrater = 1.5;
 
 /// The prediction for a parsed scene (the target radius is not used). Uses the projectile's

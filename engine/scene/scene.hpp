@@ -37,7 +37,7 @@ struct ProjectileSpec {
   double speed = 100.0;
   double angle_deg = 90.0;         ///< from the horizontal; 90 = vertical, downrange +x
   /// Nominal volume of the body (cylinder or sphere): with the material density, the m_p of
-  /// the pi groups (MODEL.md 7).
+  /// the pi groups (docs/model.md 7).
   double volume() const;
 };
 
@@ -49,7 +49,7 @@ struct RunSpec {
   int snapshots = 0;            ///< VTU snapshots over the run (0: none)
   /// Stop once the crater has stopped growing (Simulation::autoEndCheck), end_time a ceiling.
   bool auto_end = false;
-  /// Run a target smaller than 1.5 x the predicted crater radius (MODEL.md 8), accepting a
+  /// Run a target smaller than 1.5 x the predicted crater radius (docs/model.md 8), accepting a
   /// crater shrunk by the wall (short runs, target-size studies); refused otherwise.
   bool allow_small_target = false;
   /// Every this many steps the neighbour list is rebuilt and (in `crater run`) a checkpoint is
@@ -58,7 +58,7 @@ struct RunSpec {
   int checkpoint_steps = 1000;
 };
 
-/// Seismic probes (MODEL.md 6): every depth x every distance from the impact point, on the +x axis.
+/// Seismic probes (docs/model.md 6): every depth x every distance from the impact point, on the +x axis.
 struct DiagnosticsSpec {
   std::vector<double> probe_depths = {0.005, 0.025};
   std::vector<double> probe_distances = {0.05, 0.07, 0.09};
@@ -77,7 +77,7 @@ struct Scene {
   double alpha = 1.0, beta = 2.0;
   bool kernel_correction = true;
   /// numerics.kernel_correction = "target": the corrected gradient in the sand's stress rate
-  /// only; the projectile's uses the plain one (both allowed by MODEL.md 1). The default for an
+  /// only; the projectile's uses the plain one (both allowed by docs/model.md 1). The default for an
   /// oblique impact (true for a vertical one): a sheared projectile a few particles across gains
   /// energy from the mismatch between a corrected strain rate and the plain-gradient work
   /// (docs/validation.md, oblique impact).
@@ -104,7 +104,7 @@ Scene readScene(const nlohmann::json& j);
 /// crater, the oblique projectile's kernel correction).
 void resolveScene(Scene& s);
 /// 3. Check the fields against each other: materials of the right kind, h against the target
-/// and the projectile, the target against the predicted crater (MODEL.md 8) unless allowed.
+/// and the projectile, the target against the predicted crater (docs/model.md 8) unless allowed.
 void checkScene(const Scene& s);
 /// The target-size problem of a resolved scene that `crater run` refuses ("" when none), with
 /// or without run.allow_small_target.

@@ -14,7 +14,7 @@ void resolveScene(Scene& s) {
   // An oblique projectile's stress rate takes the plain gradient unless the scene says otherwise:
   // with the corrected one, the sheared projectile gains energy from nowhere (measured at h =
   // r_p and h = r_p / 2; docs/validation.md, oblique impact). Vertical impacts keep the model's
-  // default (docs/model.md, "Stress"); none of theirs has shown it.
+  // default (docs/model.md 1); none of theirs has shown it.
   if (!s.correct_projectile_given) s.correct_projectile = !(s.projectile.present && s.projectile.angle_deg != 90.0);
   if (s.target.radius_auto) {
     const CraterPrediction crater = predictCrater(s);
@@ -30,7 +30,7 @@ std::string smallTargetProblem(const Scene& s) {
   if (!crater.known || s.target.radius >= kTargetOverCrater * crater.radius) return "";
   char msg[512];
   std::snprintf(msg, sizeof msg,
-                "target.radius = %.4g m is below 1.5 x the predicted crater radius %.3g m (MODEL.md 8): give at "
+                "target.radius = %.4g m is below 1.5 x the predicted crater radius %.3g m (docs/model.md 8): give at "
                 "least %.3g m or \"auto\", or set run.allow_small_target (crater run --allow-small-target) to "
                 "accept a crater shrunk by the wall",
                 s.target.radius, crater.radius, autoTargetRadius(crater));

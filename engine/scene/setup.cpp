@@ -86,7 +86,7 @@ void buildTarget(const Scene& s, const Material& m, Particles& P) {
   for (long k = 0;; ++k) {
     const double z = -(double(k) + 0.5) * h;
     if (-z > depth) break;
-    // Lithostatic start: P = rho_0 g d, density from the inverse granular law (MODEL.md 5).
+    // Lithostatic start: P = rho_0 g d, density from the inverse granular law (docs/model.md 5).
     const double rho = m.granular.density(rho0 * s.gravity * (-z));
     for (double y : ys) {
       for (double x : xs) {
@@ -133,7 +133,7 @@ size_t buildProjectile(const Scene& s, const Material& m, Particles& P) {
       }
   }
   if (added == 0) {
-    // The projectile is narrower than the lattice (h >= about 1.4 r_p; MODEL.md 8 says the crater
+    // The projectile is narrower than the lattice (h >= about 1.4 r_p; docs/model.md 8 says the crater
     // does not converge there, and crater run warns). It is represented by the lattice points
     // nearest its axis, layer by layer (their masses are set below).
     const std::vector<double> near_x = rz || s.symmetry_x ? std::vector<double>{0.5 * h} : std::vector<double>{-0.5 * h, 0.5 * h};
@@ -146,7 +146,7 @@ size_t buildProjectile(const Scene& s, const Material& m, Particles& P) {
           ++added;
         }
   }
-  // The body's mass is its nominal rho V (the m_p of the pi groups, MODEL.md 7), whatever the
+  // The body's mass is its nominal rho V (the m_p of the pi groups, docs/model.md 7), whatever the
   // lattice: the lattice points inside a cylinder of radius r_p ~ h cover from 46% (rz, h = 0.387
   // cm, r_p = 0.5 cm: one ring standing for r < h, two layers for a 1 cm height) to 127% (3d,
   // h = r_p = 0.5 cm: four columns of h^2 for an area pi r_p^2) of its volume. The particles
@@ -171,7 +171,7 @@ SolverConfig solverConfigFor(const Scene& s, const Material& target) {
   c.cfl = s.run.cfl;
   c.kernel_correction = s.kernel_correction;
   c.correct_projectile = s.correct_projectile;
-  // Floor: the bulk sound speed at the lithostatic pressure one smoothing length deep (MODEL.md 3).
+  // Floor: the bulk sound speed at the lithostatic pressure one smoothing length deep (docs/model.md 3).
   const double rho0 = target.granular.rho0();
   const double pf = std::max(rho0 * s.gravity * s.h, 1.0);
   c.c_floor = target.granular.bulk_sound_speed(pf, target.granular.density(pf));

@@ -1,6 +1,6 @@
 #pragma once
 /// @file setup.hpp
-/// @brief Particles of a scene: the target lattice in its lithostatic state (MODEL.md section 5),
+/// @brief Particles of a scene: the target lattice in its lithostatic state (docs/model.md section 5),
 /// the container wall, the projectile, and the solver settings the scene implies.
 #include "sph/particles.hpp"
 #include "scene/scene.hpp"
@@ -11,12 +11,12 @@ namespace crater {
 /// Material table index of the target and projectile.
 constexpr uint8_t kTargetMaterial = 0, kProjectileMaterial = 1;
 
-/// Thickness of the fixed wall: the scene's shell (MODEL.md 5: 0.5 cm), but never less than one
+/// Thickness of the fixed wall: the scene's shell (docs/model.md 5: 0.5 cm), but never less than one
 /// lattice spacing. A thinner shell leaves gaps between wall particles that sand leaks through
 /// (measured: 9-10 of 481 particles in 3 ms at h = 0.773 cm, 1000 m/s; none with one spacing).
 double wallThickness(const Scene& s);
 /// Target particles at rest, density from inverting P(rho) at the lithostatic pressure
-/// rho_0 g d (MODEL.md 5); particles within wallThickness() of the container are flagged fixed.
+/// rho_0 g d (docs/model.md 5); particles within wallThickness() of the container are flagged fixed.
 void buildTarget(const Scene& s, const Material& m, Particles& P);
 /// Projectile particles, lower face one spacing above the target's top layer, moving at the
 /// scene's speed and angle. Returns the number of particles added.

@@ -1,7 +1,7 @@
 #pragma once
 /// @file integrator.hpp
 /// @brief Second-order predictor-corrector (midpoint) time stepping with the yield return
-/// applied to every predicted stress (MODEL.md sections 1 and 2).
+/// applied to every predicted stress (docs/model.md sections 1 and 2).
 #include "sph/rates.hpp"
 
 namespace crater {

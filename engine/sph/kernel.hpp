@@ -1,6 +1,6 @@
 #pragma once
 /// @file kernel.hpp
-/// @brief Gaussian SPH kernel, MODEL.md section 1: W(r,h) = (1/(h sqrt(pi)))^D exp(-r^2/h^2),
+/// @brief Gaussian SPH kernel, docs/model.md section 1: W(r,h) = (1/(h sqrt(pi)))^D exp(-r^2/h^2),
 /// grad_i W = -(2/h^2)(x_i - x_j) W, truncated (not renormalised) at support * h.
 #include <cmath>
 

@@ -20,7 +20,7 @@ struct Particles {
   std::vector<Vec3> x, v;
   std::vector<double> rho, u;
   /// The parts of u done by the artificial viscosity and by the deviatoric stress (the Pi and S
-  /// terms of du/dt, docs/model.md "Balance laws"), integrated beside u [J/kg]. Diagnostics
+  /// terms of du/dt, docs/model.md 1), integrated beside u [J/kg]. Diagnostics
   /// only: they do not feed back. What is left of u is the pressure work.
   std::vector<double> u_viscous, u_deviatoric;
   std::vector<Mat3> S;           ///< deviatoric stress (symmetric, trace-free)

@@ -1,6 +1,6 @@
 #pragma once
 /// @file rates.hpp
-/// @brief The right-hand side of the balance laws of MODEL.md section 1 in one fused,
+/// @brief The right-hand side of the balance laws of docs/model.md section 1 in one fused,
 /// gather-style pair loop: each particle sums its own neighbours in the cell grid's fixed
 /// order, so the result does not depend on the thread count.
 #include <vector>
@@ -23,6 +23,8 @@ struct NeighbourData {
   double pr;     ///< p / rho^2
   double T[6];   ///< sigma / rho^2: xx, yy, zz, xy, xz, yz
 };
+
+struct PairSums;
 
 /// Per-particle quantities of the equation of state at the current density.
 struct EosState {
@@ -78,6 +80,17 @@ class RateEvaluator {
   bool needsRebuild(const Particles& P) const;
   void rebuild(const Particles& P);
   NeighbourData ghostData(const Ghost& g) const;
+  /// data_: what each particle contributes to its neighbours' sums.
+  void packNeighbourData(const Particles& P);
+  /// The gather loop over every real particle's neighbours (RZ: the geometry).
+  template <bool RZ>
+  void pairLoop(const Particles& P, Rates& out);
+  /// A particle's rates from its neighbour sums; returns its stable step.
+  template <bool RZ>
+  double finishParticle(const Particles& P, size_t i, const NeighbourData& a, const PairSums& s,
+                        Rates& out) const;
+  Mat3 strainRateGradient(const Particles& P, size_t i, const Mat3& Ap, const double M[6], double hoop) const;
+  double stableStep(const Particles& P, size_t i, double div, double mu_max, const Vec3& acc) const;
 };
 
 }  // namespace crater

@@ -23,9 +23,9 @@ struct SolverConfig {
   double gravity = 9.8;
   double alpha = 1.0, beta = 2.0;   ///< Monaghan viscosity
   double cfl = 0.5;
-  bool kernel_correction = true;    ///< corrected gradient L grad W in the stress rate (MODEL.md 1)
+  bool kernel_correction = true;    ///< corrected gradient L grad W in the stress rate (docs/model.md 1)
   bool correct_projectile = true;   ///< ... in the projectile's too (Scene::correct_projectile)
-  double c_floor = 0.0;             ///< sound-speed floor for the time step (MODEL.md 3)
+  double c_floor = 0.0;             ///< sound-speed floor for the time step (docs/model.md 3)
   double damping_rate = 0.0;        ///< velocity damping [1/s], only while settling
   std::vector<GhostRule> ghosts;
 

@@ -1,0 +1,88 @@
+#include "report/report_tables.hpp"
+
+#include "report/ensemble.hpp"
+#include "util/config_reader.hpp"
+
+namespace crater::sweep {
+
+const std::vector<ReportTableKind>& reportTables() {
+  static const std::vector<ReportTableKind> k = {
+      {"runs", "one row per run: crater, apparent crater, attenuation and core fits, cost", runsTable},
+      {"scaling", "pi-scaling fit per material (a, mu, b, C0), the core-pressure fit and a of the apparent radius",
+       scalingTable},
+      {"convergence", "R_rim against the swept resolution or target radius, its change against the reference",
+       convergenceTable},
+      {"porosity-poisson", "R_rim and d_c per material, porosity and Poisson ratio", porosityPoissonTable},
+      {"ensemble", "each point's replicate members pooled: mean, sd, se and range of R_rim, d_c, apparent crater",
+       ensembleTable}};
+  return k;
+}
+
+std::vector<std::string> reportTableNames() {
+  std::vector<std::string> n;
+  for (const auto& k : reportTables()) n.push_back(k.name);
+  return n;
+}
+
+Table reportTable(const std::string& name, const std::vector<PointData>& pts, const std::string& axis) {
+  for (const auto& k : reportTables())
+    if (name == k.name) return k.make(pts, axis);
+  std::string list;
+  for (const auto& n : reportTableNames()) list += (list.empty() ? "" : ", ") + n;
+  throw SceneError("--table " + name + ": expected one of " + list);
+}
+
+namespace {
+double speedOf(const PointData& p) {
+  return p.scene["projectile"].is_null() ? NAN : p.scene["projectile"]["speed"].get<double>();
+}
+}  // namespace
+
+Table runsTable(const std::vector<PointData>& pts, const std::string&) {
+  Table t;
+  t.header = {"run", "geometry", "material", "v_imp_m_s", "R_rim_cm", "d_c_cm", "R_app_cm", "V_app_cm3", "alpha",
+              "B", "alpha_peak", "core_P_over_P0", "particles", "wall_s"};
+  for (const auto& p : pts) {
+    const RunResult& r = p.result;
+    const CraterMetrics& c = r.crater;
+    const DiagnosticsResult& d = r.diagnostics;
+    const double core = d.core.resolved ? d.core.peak / d.P0 : NAN;
+    t.rows.push_back({p.id.substr(0, 8), geometryOf(p), materialOf(p), fmt(speedOf(p)), fmt(100 * c.rim_radius, "%.3f"),
+                      fmt(100 * c.depth, "%.3f"), c.apparent_found ? fmt(100 * c.apparent_radius, "%.3f") : "",
+                      c.apparent_found ? fmt(1e6 * c.apparent_volume, "%.2f") : "",
+                      d.attenuation.fit.fitted ? fmt(d.attenuation.fit.alpha, "%.3f") : "",
+                      d.attenuation.fit.fitted ? fmt(d.attenuation.fit.B, "%.3f") : "",
+                      d.peak_pressure.fit.fitted ? fmt(d.peak_pressure.fit.alpha, "%.3f") : "", fmt(core, "%.4g"),
+                      r.run.particles ? fmt(double(r.run.particles), "%.0f") : "", fmt(r.run.wall_s, "%.1f")});
+  }
+  return t;
+}
+
+Table porosityPoissonTable(const std::vector<PointData>& pts, const std::string&) {
+  Table t;
+  t.header = {"material", "porosity", "poisson", "R_rim_cm", "d_c_cm"};
+  for (const auto& p : pts)
+    t.rows.push_back({materialOf(p), fmt(p.scene["target"]["porosity"].get<double>()),
+                      fmt(p.scene["target"]["poisson"].get<double>()), fmt(100 * p.result.crater.rim_radius, "%.3f"),
+                      fmt(100 * p.result.crater.depth, "%.3f")});
+  return t;
+}
+
+Table ensembleTable(const std::vector<PointData>& pts, const std::string&) {
+  // One row per point of the study, its replicate members pooled (study.hpp: "replicates").
+  Table t;
+  t.header = {"point", "geometry", "members", "rim_found", "R_rim_mean_cm", "R_rim_sd_cm", "R_rim_se_cm",
+              "R_rim_min_cm", "R_rim_max_cm", "d_c_mean_cm", "d_c_se_cm", "t_end_mean_ms", "energy_error_max",
+              "wall_s_mean", "R_app_mean_cm", "R_app_se_cm", "V_app_mean_cm3", "V_app_se_cm3"};
+  for (const auto& g : ensembleGroups(pts)) {
+    const GroupStats st = statsOf(g);
+    t.rows.push_back({g.label, geometryOf(*g.members.front()), std::to_string(g.members.size()), std::to_string(st.found),
+                      fmt(st.R.mean, "%.3f"), fmt(st.R.sd, "%.3f"), fmt(st.R.se, "%.3f"), fmt(st.R.min, "%.3f"),
+                      fmt(st.R.max, "%.3f"), fmt(st.d.mean, "%.3f"), fmt(st.d.se, "%.3f"), fmt(st.t_end_ms.mean, "%.1f"),
+                      fmt(st.energy_error_max, "%.3g"), fmt(st.wall.mean, "%.1f"), fmt(st.R_app.mean, "%.3f"),
+                      fmt(st.R_app.se, "%.3f"), fmt(st.V_app.mean, "%.2f"), fmt(st.V_app.se, "%.2f")});
+  }
+  return t;
+}
+
+}  // namespace crater::sweep
