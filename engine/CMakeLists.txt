@@ -13,6 +13,7 @@ add_library(craterlab_engine STATIC
   materials/planar_impact.cpp
   sph/cell_grid.cpp
   sph/rates.cpp
+  sph/neighbour_list.cpp
   sph/integrator.cpp
   scene/scene.cpp
   scene/scene_read.cpp

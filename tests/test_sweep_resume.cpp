@@ -62,8 +62,9 @@ TEST(SweepResume, KilledDriverAndEngineLoseAndDuplicateNothing) {
           ADD_FAILURE() << view << ": " << r.output;
         }
         // While a driver runs, its pending points are its own to start, not the next run's.
-        if (r.output.find("(driver running)") != std::string::npos)
+        if (r.output.find("(driver running)") != std::string::npos) {
           EXPECT_EQ(r.output.find("next sweep run"), std::string::npos) << r.output;
+        }
       }
     }
     sleepSeconds(0.05);

@@ -43,103 +43,6 @@ void RateEvaluator::computeEos(const Particles& P, EosState& eos) const {
   }
 }
 
-NeighbourData RateEvaluator::ghostData(const Ghost& g) const {
-  NeighbourData m = data_[g.src];
-  if (g.flip_x) { m.x = -m.x; m.vx = -m.vx; m.T[3] = -m.T[3]; m.T[4] = -m.T[4]; }
-  if (g.flip_y) { m.y = -m.y; m.vy = -m.vy; m.T[3] = -m.T[3]; m.T[5] = -m.T[5]; }
-  m.x += g.shift_x;
-  m.y += g.shift_y;
-  return m;
-}
-
-bool RateEvaluator::needsRebuild(const Particles& P) const {
-  if (x_ref_.size() != P.size()) return true;
-  const double lim2 = std::pow(0.5 * kSkin * cfg_.h, 2);
-  for (size_t i = 0; i < P.size(); ++i)
-    if ((P.x[i] - x_ref_[i]).squaredNorm() > lim2) return true;
-  return false;
-}
-
-void RateEvaluator::rebuild(const Particles& P) {
-  ++rebuilds_;
-  const size_t n = P.size();
-  const double reach = kernel_.radius() + kSkin * cfg_.h;
-  x_ref_ = P.x;
-  // Ghosts of the particles within reach of a boundary. Rules apply in order to real
-  // particles and to the ghosts of earlier rules, so two planes also give the corner images.
-  // Mirror planes sit at 0 (r-z axis, 3d symmetry planes).
-  ghosts_.clear();
-  std::vector<Vec3> pos(P.x.begin(), P.x.end());
-  for (const GhostRule& g : cfg_.ghosts) {
-    const size_t n_now = pos.size();
-    for (size_t k = 0; k < n_now; ++k) {
-      const double q = pos[k][g.axis];
-      Ghost base = k < n ? Ghost{uint32_t(k), false, false, 0.0, 0.0} : ghosts_[k - n];
-      if (g.kind == GhostRule::Mirror || g.kind == GhostRule::MirrorUpper) {
-        const double plane = g.kind == GhostRule::Mirror ? g.lo : g.hi;
-        if (std::abs(q - plane) >= reach) continue;
-        // Image 2 plane - x: the flip is applied before the shift (ghostData).
-        Ghost m = base;
-        if (g.axis == 0) { m.flip_x = !m.flip_x; m.shift_x = 2.0 * plane - m.shift_x; }
-        else { m.flip_y = !m.flip_y; m.shift_y = 2.0 * plane - m.shift_y; }
-        Vec3 p = pos[k];
-        p[g.axis] = 2.0 * plane - p[g.axis];
-        ghosts_.push_back(m);
-        pos.push_back(p);
-      } else {
-        const double L = g.hi - g.lo;
-        for (int side = -1; side <= 1; side += 2) {
-          if (side < 0 ? (q - g.lo >= reach) : (g.hi - q > reach)) continue;
-          Ghost m = base;
-          const double s = side < 0 ? L : -L;
-          (g.axis == 0 ? m.shift_x : m.shift_y) += s;
-          Vec3 p = pos[k];
-          p[g.axis] += s;
-          ghosts_.push_back(m);
-          pos.push_back(p);
-        }
-      }
-    }
-  }
-  grid_.build(pos, reach, cfg_.geometry == Geometry::RZ);
-  const size_t total = pos.size();
-  packed_src_.resize(total);
-  std::vector<uint32_t> slot_of(total);
-  real_slots_.clear();
-  for (size_t k = 0; k < total; ++k) {
-    packed_src_[k] = grid_.original(k);
-    slot_of[grid_.original(k)] = uint32_t(k);
-    if (grid_.original(k) < n) real_slots_.push_back(uint32_t(k));
-  }
-  // Candidate lists in the grid's fixed order (sorted slot order within each row).
-  const double reach2 = reach * reach;
-  std::vector<std::vector<uint32_t>> lists(real_slots_.size());
-#pragma omp parallel for schedule(dynamic, 64)
-  for (size_t r = 0; r < real_slots_.size(); ++r) {
-    const uint32_t ki = real_slots_[r];
-    const Vec3& xi = pos[packed_src_[ki]];
-    // The cell of ki: find it from the grid (cellStart is monotone, so binary search).
-    size_t lo = 0, hi = grid_.cellCount();
-    while (hi - lo > 1) {
-      const size_t mid = (lo + hi) / 2;
-      if (grid_.cellStart(mid) <= ki) lo = mid; else hi = mid;
-    }
-    while (grid_.cellStart(lo + 1) <= ki) ++lo;
-    CellGrid::Ranges ranges;
-    const int nr = grid_.neighbourRanges(lo, ranges);
-    auto& L = lists[r];
-    for (int q = 0; q < nr; ++q)
-      for (uint32_t kj = ranges[q].begin; kj < ranges[q].end; ++kj) {
-        if (kj == ki) continue;
-        if ((pos[packed_src_[kj]] - xi).squaredNorm() < reach2) L.push_back(kj);
-      }
-  }
-  list_start_.assign(real_slots_.size() + 1, 0);
-  for (size_t r = 0; r < lists.size(); ++r) list_start_[r + 1] = list_start_[r] + uint32_t(lists[r].size());
-  list_.resize(list_start_.back());
-  for (size_t r = 0; r < lists.size(); ++r) std::copy(lists[r].begin(), lists[r].end(), list_.begin() + list_start_[r]);
-}
-
 namespace {
 
 /// Constants of one evaluation's pair loop.
@@ -320,7 +223,7 @@ void RateEvaluator::pairLoop(const Particles& P, Rates& out) {
 template <bool RZ>
 double RateEvaluator::finishParticle(const Particles& P, size_t i, const NeighbourData& a, const PairSums& s,
                                      Rates& out) const {
-  const double h = cfg_.h, axis_r = cfg_.axisRadius();
+  const double axis_r = cfg_.axisRadius();
   const double rho = a.rho;
   const double hoop = RZ ? a.vx / std::max(a.x, axis_r) : 0.0;  // eps_tt = v_r / r
   Mat3 Ap;
