@@ -1,18 +1,28 @@
 #include "database.hpp"
 
+#include <cctype>
+#include <cstring>
+
 #include "schema.hpp"
 
 namespace crater::db {
 
 namespace {
+/// Throws a DbError naming the database file, the statement and SQLite's reason.
 void check(sqlite3* db, int rc, const std::string& what) {
-  if (rc != SQLITE_OK && rc != SQLITE_DONE && rc != SQLITE_ROW)
-    throw DbError(what + ": " + (db ? sqlite3_errmsg(db) : sqlite3_errstr(rc)));
+  if (rc == SQLITE_OK || rc == SQLITE_DONE || rc == SQLITE_ROW) return;
+  const char* file = db ? sqlite3_db_filename(db, "main") : nullptr;
+  throw DbError(std::string(file && *file ? file : "database") + ": " + (db ? sqlite3_errmsg(db) : sqlite3_errstr(rc)) +
+                " (" + what.substr(0, 120) + ")");
 }
 }  // namespace
 
 Statement::Statement(sqlite3* db, const std::string& sql) : db_(db) {
-  check(db_, sqlite3_prepare_v2(db_, sql.c_str(), int(sql.size()), &st_, nullptr), "prepare: " + sql);
+  const char* tail = nullptr;
+  check(db_, sqlite3_prepare_v2(db_, sql.c_str(), int(sql.size()), &st_, &tail), "prepare: " + sql);
+  // Blank, ";" or comment-only text compiles to no statement at all.
+  if (!st_) throw DbError("empty SQL: no statement to run");
+  tail_ = tail ? std::string(tail) : std::string();
 }
 Statement::~Statement() { sqlite3_finalize(st_); }
 Statement& Statement::bind(int i, double v) { check(db_, sqlite3_bind_double(st_, i, v), "bind"); return *this; }
@@ -22,6 +32,20 @@ Statement& Statement::bind(int i, const std::string& v) {
   return *this;
 }
 Statement& Statement::bindNull(int i) { check(db_, sqlite3_bind_null(st_, i), "bind"); return *this; }
+// x86-64 and every machine this builds for is little-endian: the bytes are the doubles.
+static_assert(sizeof(double) == 8, "IEEE-754 doubles");
+Statement& Statement::bindDoubles(int i, const std::vector<double>& v) {
+  check(db_, sqlite3_bind_blob64(st_, i, v.data(), sqlite3_uint64(v.size() * sizeof(double)), SQLITE_TRANSIENT),
+        "bind");
+  return *this;
+}
+std::vector<double> Statement::doubles(int c) const {
+  const void* p = sqlite3_column_blob(st_, c);
+  const size_t n = size_t(sqlite3_column_bytes(st_, c)) / sizeof(double);
+  std::vector<double> v(n);
+  if (n) std::memcpy(v.data(), p, n * sizeof(double));
+  return v;
+}
 bool Statement::step() {
   const int rc = sqlite3_step(st_);
   check(db_, rc, std::string("step: ") + sqlite3_sql(st_));
@@ -58,6 +82,40 @@ std::string Statement::display(int c) const {
   }
 }
 
+namespace {
+/// The first keyword of a statement's text, upper case (comments and blanks skipped).
+std::string firstKeyword(const std::string& sql) {
+  size_t i = 0;
+  while (i < sql.size()) {
+    if (std::isspace(static_cast<unsigned char>(sql[i]))) { ++i; continue; }
+    if (sql.compare(i, 2, "--") == 0) { i = sql.find('\n', i); if (i == std::string::npos) return ""; continue; }
+    if (sql.compare(i, 2, "/*") == 0) { i = sql.find("*/", i); if (i == std::string::npos) return ""; i += 2; continue; }
+    break;
+  }
+  std::string k;
+  while (i < sql.size() && std::isalpha(static_cast<unsigned char>(sql[i]))) k += char(std::toupper(sql[i++]));
+  return k;
+}
+}  // namespace
+
+Statement Database::prepareQuery(const std::string& sql) {
+  Statement st = prepare(sql);
+  // Exactly one statement: a second one would be silently ignored by prepare.
+  {
+    sqlite3_stmt* next = nullptr;
+    const std::string& rest = st.tail();
+    sqlite3_prepare_v2(db_, rest.c_str(), int(rest.size()), &next, nullptr);
+    const bool more = next != nullptr;
+    sqlite3_finalize(next);
+    if (more) throw DbError("more than one SQL statement (give one SELECT)");
+  }
+  const std::string k = firstKeyword(sql);
+  if (!(k == "SELECT" || k == "WITH" || k == "VALUES" || k == "EXPLAIN") || !st.readOnly())
+    throw DbError("only a read-only query (SELECT, WITH, VALUES or EXPLAIN) may run here, not " +
+                  (k.empty() ? std::string("this statement") : k));
+  return st;
+}
+
 Database::Database(const std::string& path, Mode mode) : path_(path) {
   const int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
   const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
@@ -71,8 +129,12 @@ Database::Database(const std::string& path, Mode mode) : path_(path) {
   // second writer waits up to a minute instead of failing with "database is locked".
   sqlite3_busy_timeout(db_, 60000);
   if (mode == Mode::ReadOnly) {
-    if (schemaVersion() > int(migrations().size()))
-      throw DbError(path + ": schema version " + std::to_string(schemaVersion()) + " is newer than this build");
+    // Defensive: no writes to the schema or through PRAGMAs, whatever a query tries.
+    sqlite3_db_config(db_, SQLITE_DBCONFIG_DEFENSIVE, 1, nullptr);
+    const int v = schemaVersion();
+    if (v == 0) throw DbError(path + ": not a craterlab results database (no schema; sweep run creates it)");
+    if (v > int(migrations().size()))
+      throw DbError(path + ": schema version " + std::to_string(v) + " is newer than this build");
     return;
   }
   exec("PRAGMA journal_mode=WAL");
@@ -89,7 +151,7 @@ void Database::exec(const std::string& sql) {
   if (rc != SQLITE_OK) {
     const std::string msg = err ? err : sqlite3_errstr(rc);
     sqlite3_free(err);
-    throw DbError(msg + " (in: " + sql.substr(0, 80) + ")");
+    throw DbError(path_ + ": " + msg + " (in: " + sql.substr(0, 80) + ")");
   }
 }
 

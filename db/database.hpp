@@ -20,7 +20,7 @@ class DbError : public std::runtime_error {
 class Statement {
  public:
   Statement(sqlite3* db, const std::string& sql);
-  Statement(Statement&& o) noexcept : db_(o.db_), st_(o.st_) { o.st_ = nullptr; }
+  Statement(Statement&& o) noexcept : db_(o.db_), st_(o.st_), tail_(std::move(o.tail_)) { o.st_ = nullptr; }
   Statement(const Statement&) = delete;
   ~Statement();
 
@@ -30,6 +30,8 @@ class Statement {
   Statement& bind(int i, const std::string& v);
   Statement& bind(int i, const char* v) { return bind(i, std::string(v)); }
   Statement& bindNull(int i);
+  /// Doubles as a BLOB of little-endian IEEE-754 values (the packed series).
+  Statement& bindDoubles(int i, const std::vector<double>& v);
   /// Step once: true while a row is available.
   bool step();
   /// Run to completion (statements without rows), then reset for reuse.
@@ -42,12 +44,19 @@ class Statement {
   double real(int c) const;
   int64_t integer(int c) const;
   std::string text(int c) const;
+  /// A BLOB column of doubles (bindDoubles).
+  std::vector<double> doubles(int c) const;
   /// The column as display text ("" for NULL), whatever its type.
   std::string display(int c) const;
+  /// The text after the first statement (what prepare did not compile).
+  const std::string& tail() const { return tail_; }
+  /// The statement does not write the database (sqlite3_stmt_readonly).
+  bool readOnly() const { return sqlite3_stmt_readonly(st_) != 0; }
 
  private:
   sqlite3* db_;
   sqlite3_stmt* st_ = nullptr;
+  std::string tail_;
 };
 
 class Database {
@@ -61,6 +70,8 @@ class Database {
 
   void exec(const std::string& sql);
   Statement prepare(const std::string& sql) { return Statement(db_, sql); }
+  /// A user's query (sweep query): exactly one read-only statement, else DbError.
+  Statement prepareQuery(const std::string& sql);
   /// Single value of a one-row query, if any.
   std::optional<int64_t> scalarInt(const std::string& sql);
   int64_t lastInsertId() const { return sqlite3_last_insert_rowid(db_); }

@@ -96,10 +96,24 @@ CREATE TABLE slurm_jobs (
 );
 )SQL";
 
+// 2: series stored compactly, one row per point and series: n samples of x and value as
+// little-endian IEEE-754 doubles (8 n bytes each). The row-per-sample table of migration 1 stays
+// for results ingested before; a new ingest of a point clears its rows there.
+const char* const kMigration2 = R"SQL(
+CREATE TABLE series_packed (
+  point_id  TEXT NOT NULL REFERENCES points (id),
+  name      TEXT NOT NULL,   -- e.g. energy.total_J, profile.z_surface_m
+  n         INTEGER NOT NULL,
+  x         BLOB NOT NULL,   -- time [s] or radius [m], n doubles
+  value     BLOB NOT NULL,   -- n doubles
+  PRIMARY KEY (point_id, name)
+);
+)SQL";
+
 }  // namespace
 
 const std::vector<std::string>& migrations() {
-  static const std::vector<std::string> m = {kMigration1};
+  static const std::vector<std::string> m = {kMigration1, kMigration2};
   return m;
 }
 

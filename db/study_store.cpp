@@ -88,9 +88,17 @@ std::string StudyStore::resultJson(const std::string& point) {
 }
 
 SeriesData StudyStore::series(const std::string& point, const std::string& name) {
+  SeriesData s{name, {}, {}};
+  Statement p = db_.prepare("SELECT x, value FROM series_packed WHERE point_id = ?1 AND name = ?2");
+  p.bind(1, point).bind(2, name);
+  if (p.step()) {
+    s.x = p.doubles(0);
+    s.value = p.doubles(1);
+    return s;
+  }
+  // A point ingested before the packed table: one row per sample.
   Statement q = db_.prepare("SELECT x, value FROM series WHERE point_id = ?1 AND name = ?2 ORDER BY idx");
   q.bind(1, point).bind(2, name);
-  SeriesData s{name, {}, {}};
   while (q.step()) {
     s.x.push_back(q.isNull(0) ? NAN : q.real(0));
     s.value.push_back(q.isNull(1) ? NAN : q.real(1));
@@ -156,8 +164,16 @@ std::vector<OpenAttempt> StudyStore::openAttempts(int64_t study) {
 
 void StudyStore::ingest(const std::string& point, int64_t attempt, const std::string& result_json,
                         const std::vector<std::pair<std::string, double>>& metrics, const std::vector<SeriesData>& series,
-                        double wall_s, const std::string& engine_version, const std::string& engine_commit) {
+                        double wall_s, const std::string& engine_version, const std::string& engine_commit,
+                        const std::string& host) {
   Transaction tx(db_);
+  if (attempt <= 0) {
+    Statement a = db_.prepare(
+        "INSERT INTO attempts (point_id, backend, state, host, engine_version, engine_commit, reason) "
+        "VALUES (?1, 'local', 'running', ?2, ?3, ?4, 're-ingested from the point folder: no attempt was on record')");
+    a.bind(1, point).bind(2, host).bind(3, engine_version).bind(4, engine_commit).run();
+    attempt = db_.lastInsertId();
+  }
   Statement clear_m = db_.prepare("DELETE FROM metrics WHERE point_id = ?1");
   clear_m.bind(1, point).run();
   Statement clear_s = db_.prepare("DELETE FROM series WHERE point_id = ?1");
@@ -168,15 +184,16 @@ void StudyStore::ingest(const std::string& point, int64_t attempt, const std::st
   res.bind(3, result_json).run();
   Statement m = db_.prepare("INSERT INTO metrics (point_id, name, value) VALUES (?1, ?2, ?3)");
   for (const auto& [k, v] : metrics) m.bind(1, point).bind(2, k).bind(3, v).run();
-  Statement s = db_.prepare("INSERT INTO series (point_id, name, idx, x, value) VALUES (?1, ?2, ?3, ?4, ?5)");
+  Statement clear_p = db_.prepare("DELETE FROM series_packed WHERE point_id = ?1");
+  clear_p.bind(1, point).run();
+  Statement s = db_.prepare("INSERT INTO series_packed (point_id, name, n, x, value) VALUES (?1, ?2, ?3, ?4, ?5)");
   for (const auto& ser : series)
-    for (size_t i = 0; i < ser.x.size(); ++i)
-      s.bind(1, point).bind(2, ser.name).bind(3, int64_t(i)).bind(4, ser.x[i]).bind(5, ser.value[i]).run();
-  if (attempt > 0) {
+    s.bind(1, point).bind(2, ser.name).bind(3, int64_t(ser.x.size())).bindDoubles(4, ser.x).bindDoubles(5, ser.value).run();
+  {
     Statement a = db_.prepare(
         "UPDATE attempts SET state = 'done', ended_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now'), exit_status = 0, "
-        "wall_s = ?2, engine_version = ?3, engine_commit = ?4 WHERE id = ?1");
-    a.bind(1, attempt).bind(2, wall_s).bind(3, engine_version).bind(4, engine_commit).run();
+        "wall_s = ?2, engine_version = ?3, engine_commit = ?4, host = COALESCE(NULLIF(?5, ''), host) WHERE id = ?1");
+    a.bind(1, attempt).bind(2, wall_s).bind(3, engine_version).bind(4, engine_commit).bind(5, host).run();
   }
   Statement p = db_.prepare(
       "UPDATE points SET status = 'done', last_error = NULL, done_at = strftime('%Y-%m-%dT%H:%M:%fZ', 'now') WHERE id = ?1");

@@ -92,9 +92,12 @@ class StudyStore {
   /// Attempts of the study's points that have not ended (running or queued).
   std::vector<OpenAttempt> openAttempts(int64_t study);
   /// The finished run of a point: result, metrics and series, attempt and point marked done.
+  /// Attempt 0 (none on record: the driver died before recording it, or the database was
+  /// lost) records one from the result's engine, host and wall time.
   void ingest(const std::string& point, int64_t attempt, const std::string& result_json,
               const std::vector<std::pair<std::string, double>>& metrics, const std::vector<SeriesData>& series,
-              double wall_s, const std::string& engine_version, const std::string& engine_commit);
+              double wall_s, const std::string& engine_version, const std::string& engine_commit,
+              const std::string& host);
   /// --retry-failed: failed points of the study become pending with a fresh failure count.
   int resetFailures(int64_t study);
   /// A SLURM submission and its queued attempts, recorded in one transaction *before* sbatch

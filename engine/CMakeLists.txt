@@ -21,6 +21,8 @@ add_library(craterlab_engine STATIC
   scene/setup.cpp
   scene/crater_prediction.cpp
   scene/crater_plan.cpp
+  scene/lattice.cpp
+  scene/particle_count.cpp
   measure/crater_profile.cpp
   measure/energy_log.cpp
   measure/crater_history.cpp

@@ -33,6 +33,24 @@ std::string findEngine(const std::string& given) {
   throw std::runtime_error("cannot find the crater engine beside sweep; set CRATER_BIN or --engine");
 }
 
+void checkEngine(const std::string& engine) {
+  // A wrong path must be the driver's error, before any attempt is recorded: every point
+  // would otherwise fail its attempts and stay failed with the right engine too.
+  std::error_code ec;
+  if (!fs::is_regular_file(engine, ec) || ::access(engine.c_str(), X_OK) != 0)
+    throw SceneError("--engine " + engine + ": cannot execute (no such executable file)");
+  const std::string cmd = "'" + engine + "' --help 2>&1";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  std::string out;
+  if (p) {
+    char buf[512];
+    while (size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+    ::pclose(p);
+  }
+  if (out.find("crater:") == std::string::npos)
+    throw SceneError("--engine " + engine + ": not the crater engine (its --help does not say \"crater:\")");
+}
+
 std::string hostName() {
   char b[256] = {0};
   gethostname(b, sizeof b - 1);
@@ -99,30 +117,47 @@ int dispatch(const DriverContext& ctx, double& busy, int& ran) {
   return rc;
 }
 
-/// Count the points; name the done ones whose motion drew on energy no impact supplied (not
-/// only on a terminal: a log must say it too). Returns the number of failed points.
+/// The done points of one kind of untrustworthy result, for the summary.
+struct Suspects {
+  int n = 0;
+  std::string ids;
+  void add(const std::string& id) { ids += (n++ ? " " : "") + id; }
+};
+
+/// Count the points; name the done ones whose result is not to be trusted (RunResult::warnings:
+/// motion that drew on energy no impact supplied, or an energy budget that does not close), not
+/// only on a terminal: a log must say it too. Returns the number of failed points.
 int summarize(const DriverContext& ctx, size_t total, bool progress) {
-  int done = 0, failed = 0, other = 0, n_unphysical = 0;
-  std::string unphysical;
+  int done = 0, failed = 0, other = 0;
+  Suspects unstable, unbalanced;
   for (const auto& p : ctx.store.points(ctx.study)) {
     if (p.status == db::PointStatus::Done) ++done;
     else if (p.status == db::PointStatus::Failed) ++failed;
     else ++other;
     if (p.status != db::PointStatus::Done) continue;
     const std::string text = ctx.store.resultJson(p.id);
-    if (!text.empty() && RunResult::fromJson(nlohmann::json::parse(text)).drewOnMissingEnergy())
-      unphysical += (n_unphysical++ ? " " : "") + p.id;
+    if (text.empty()) continue;
+    const RunResult r = RunResult::fromJson(nlohmann::json::parse(text));
+    if (r.drewOnMissingEnergy()) unstable.add(p.id);
+    else if (!r.warnings().empty()) unbalanced.add(p.id);
   }
-  if (n_unphysical > 0)
+  const char* name = ctx.spec.name.c_str();
+  if (unstable.n > 0)
     std::fprintf(stderr,
                  "sweep %s: warning: %d done point%s drew on energy the impact never supplied "
                  "(run.internal_energy_deficit above run.energy_error; sweep results, column energy_deficit): %s; "
                  "%s from a numerical instability\n",
-                 ctx.spec.name.c_str(), n_unphysical, n_unphysical == 1 ? "" : "s", unphysical.c_str(),
-                 n_unphysical == 1 ? "its crater comes" : "their craters come");
+                 name, unstable.n, unstable.n == 1 ? "" : "s", unstable.ids.c_str(),
+                 unstable.n == 1 ? "its crater comes" : "their craters come");
+  if (unbalanced.n > 0)
+    std::fprintf(stderr,
+                 "sweep %s: warning: %d done point%s an energy error above %.3g%% of the impact energy (sweep "
+                 "results, column quality): %s; not to be trusted\n",
+                 name, unbalanced.n, unbalanced.n == 1 ? " has" : "s have", 100 * RunResult::kEnergyErrorLimit,
+                 unbalanced.ids.c_str());
   if (progress)
-    std::fprintf(stderr, "sweep %s: %d of %zu points done, %d failed, %d not finished (%s)\n", ctx.spec.name.c_str(),
-                 done, total, failed, other, ctx.wd.root().c_str());
+    std::fprintf(stderr, "sweep %s: %d of %zu points done (%d of them suspect), %d failed, %d not finished (%s)\n",
+                 name, done, total, unstable.n + unbalanced.n, failed, other, ctx.wd.root().c_str());
   return failed;
 }
 
@@ -136,6 +171,7 @@ int runStudy(const std::string& study_file, const RunOptions& o) {
   if (o.backend != "local" && o.backend != "slurm")
     throw SceneError("--backend " + o.backend + ": expected local or slurm");
   const std::string engine = findEngine(o.engine);
+  checkEngine(engine);
   const double expand_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   Workdir wd(o.workdir, study_file, spec.name);

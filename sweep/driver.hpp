@@ -45,6 +45,8 @@ int runStudy(const std::string& study_file, const RunOptions& o);
 
 /// The crater binary: $CRATER_BIN, else beside this executable (installed or build tree).
 std::string findEngine(const std::string& given);
+/// Throws SceneError unless `engine` is an executable crater engine.
+void checkEngine(const std::string& engine);
 std::string hostName();
 /// Points that should run now: pending, or failed fewer than max_attempts times.
 bool shouldRun(const db::PointState& p, int max_attempts);

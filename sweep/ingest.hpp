@@ -13,7 +13,9 @@ namespace crater::sweep {
 /// True when the engine has written its final result in `point_dir`.
 bool hasResult(const std::string& point_dir);
 /// Ingest the point's outputs in one transaction (attempt 0: no attempt on record, e.g. a
-/// result found after the driver was killed between the engine's exit and the ingest).
-void ingestPoint(db::StudyStore& store, const std::string& point_id, const std::string& point_dir, long attempt);
+/// result found after the driver was killed between the engine's exit, or the database lost:
+/// then an attempt is recorded from the result's engine, host and wall time). A damaged
+/// result.json fails the point with the reason (false), and nothing else changes.
+bool ingestPoint(db::StudyStore& store, const std::string& point_id, const std::string& point_dir, long attempt);
 
 }  // namespace crater::sweep

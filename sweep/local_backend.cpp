@@ -203,8 +203,7 @@ class LocalRunner {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count();
     const std::string tail = fileTail(dir + "/engine.log", 4000);
     if (WIFEXITED(st) && WEXITSTATUS(st) == 0 && hasResult(dir)) {
-      ingestPoint(c_.store, r.point.id, dir, long(r.attempt));
-      ++stats_.done;
+      ++(ingestPoint(c_.store, r.point.id, dir, long(r.attempt)) ? stats_.done : stats_.failed);
     } else if (g_stop) {
       c_.store.interruptAttempt(r.attempt, r.point.id, "sweep run stopped by a signal; resumes from its checkpoint");
       ++stats_.interrupted;

@@ -150,8 +150,7 @@ class SlurmRunner {
       const std::string dir = c_.wd.pointDir(a.point_id);
       const std::string exit_file = dir + "/slurm_exit." + a.slurm_tag;
       if (hasResult(dir)) {
-        ingestPoint(c_.store, a.point_id, dir, long(a.id));
-        ++stats_.done;
+        ++(ingestPoint(c_.store, a.point_id, dir, long(a.id)) ? stats_.done : stats_.failed);
       } else if (fs::exists(exit_file)) {
         const int code = std::atoi(readFile(exit_file).c_str());
         c_.store.failAttempt(a.id, a.point_id, code, "array task exit " + std::to_string(code),

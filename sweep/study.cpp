@@ -31,57 +31,13 @@ std::string hashText(const std::string& text) {
 
 std::string pointId(const nlohmann::json& resolved_scene) {
   // A permission changes whether a run is accepted, not what it computes: allowing a small
-  // target must not give the point another id (and orphan its results).
+  // target or more particles must not give the point another id (and orphan its results).
   nlohmann::json identity = resolved_scene;
-  if (identity.contains("run")) identity["run"].erase("allow_small_target");
-  return hashText(identity.dump());
-}
-
-json parseStrictJson(const std::string& text, const std::string& where) {
-  // Duplicate keys are kept silently by most JSON readers (the last wins); in a study they are
-  // almost always a mistake, so they are refused with the key's path.
-  std::vector<std::set<std::string>> keys;
-  std::vector<std::string> path;
-  std::string last_key;
-  auto cb = [&](int, json::parse_event_t ev, json& parsed) {
-    switch (ev) {
-      case json::parse_event_t::object_start:
-        keys.emplace_back();
-        path.push_back(last_key);
-        last_key.clear();
-        break;
-      case json::parse_event_t::object_end:
-        keys.pop_back();
-        path.pop_back();
-        break;
-      case json::parse_event_t::key: {
-        last_key = parsed.get<std::string>();
-        if (!keys.back().insert(last_key).second) {
-          std::string p;
-          for (size_t i = 1; i < path.size(); ++i) p += path[i] + ".";
-          throw SceneError(where + ": " + p + last_key + ": duplicate key");
-        }
-        break;
-      }
-      case json::parse_event_t::array_start:
-        path.push_back(last_key);
-        break;
-      case json::parse_event_t::array_end:
-        path.pop_back();
-        break;
-      default:
-        break;
-    }
-    return true;
-  };
-  try {
-    return json::parse(text, cb);
-  } catch (const json::parse_error& e) {
-    std::string msg = e.what();
-    const auto p = msg.find("parse error");
-    if (p != std::string::npos) msg = msg.substr(p);
-    throw SceneError(where + ": not valid JSON: " + msg);
+  if (identity.contains("run")) {
+    identity["run"].erase("allow_small_target");
+    identity["run"].erase("max_particles");
   }
+  return hashText(identity.dump());
 }
 
 std::vector<std::string> StudySpec::axisFields() const {
@@ -113,7 +69,7 @@ std::string StudySpec::variant() const {
 namespace {
 
 const std::vector<std::string> kStudyKeys = {"name", "description", "base", "set", "blocks",
-                                             "grid", "zip", "replicates", "max_attempts"};
+                                             "grid", "zip", "replicates", "max_attempts", "max_points"};
 constexpr long kMaxReplicates = 10000;
 
 /// A member's path under `where`: "FILE: blocks[0]" + "grid" -> "FILE: blocks[0].grid"; at the
@@ -146,6 +102,7 @@ json readSetObject(const json& j, const std::string& where) {
 
 std::vector<Axis> readAxes(const json& j, const std::string& where) {
   if (!j.is_object()) throw SceneError(where + ": expected an object of field paths to lists of values");
+  if (j.empty()) throw SceneError(where + ": empty (give at least one field with its list of values)");
   std::vector<Axis> axes;
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string at = sub(where, it.key());
@@ -251,6 +208,12 @@ StudySpec loadStudy(const std::string& file, const std::vector<std::string>& ove
     if (!j["description"].is_string()) throw SceneError(file + ": description: expected a string");
     s.description = j["description"].get<std::string>();
   }
+  if (j.contains("max_points")) {
+    const json& m = j["max_points"];
+    if (!m.is_number_integer() || m.get<long>() < 1 || m.get<long>() > 100000000)
+      throw SceneError(file + ": max_points: expected an integer in [1, 100000000]");
+    s.max_points = m.get<long>();
+  }
   if (j.contains("max_attempts")) {
     const json& m = j["max_attempts"];
     if (!m.is_number_integer() || m.get<long>() < 1 || m.get<long>() > 100)
@@ -295,7 +258,27 @@ StudySpec loadStudy(const std::string& file, const std::vector<std::string>& ove
   return s;
 }
 
+double StudySpec::pointCount() const {
+  double n = 0.0;
+  for (const Block& b : blocks) {
+    double grid = 1.0;
+    for (const auto& a : b.grid) grid *= double(a.values.size());
+    const double zip = b.zip.empty() ? 1.0 : double(b.zip[0].values.size());
+    n += grid * zip * double((b.has_replicates ? b.replicates : replicates).count);
+  }
+  return n;
+}
+
 std::vector<StudyPoint> expandStudy(const StudySpec& s) {
+  // Counted before anything is expanded: a grid that multiplies to millions of points is a
+  // mistake far more often than a plan, and each point is a validated scene in memory.
+  const double n = s.pointCount();
+  if (n > double(s.max_points)) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg, ": the axes make %.4g points, above max_points = %ld (give a larger max_points "
+                  "in the study file to run them)", n, s.max_points);
+    throw SceneError(s.file + msg);
+  }
   std::vector<StudyPoint> out;
   std::map<std::string, size_t> index;
   for (size_t bi = 0; bi < s.blocks.size(); ++bi) {

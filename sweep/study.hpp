@@ -15,7 +15,8 @@
 ///   ],
 ///   "replicates": 8 | { "count": 8, "field": "projectile.speed", "step": 1e-12 },
 ///                                            // optional, also per block: each point N times
-///   "max_attempts": 3                        // failed attempts before a point is left failed
+///   "max_attempts": 3,                       // failed attempts before a point is left failed
+///   "max_points": 100000                     // more points are refused before expanding
 /// }
 ///
 /// Replicates: member k of a point has `field` raised by k x `step` (k = 0 .. count-1), so it
@@ -56,11 +57,14 @@ struct StudySpec {
   std::vector<std::string> overrides;  ///< command-line --set, in order
   std::vector<Block> blocks;
   int max_attempts = 3;
+  long max_points = 100000;          ///< more points (before dedup) are refused before expanding
   Replicates replicates;             ///< the study's; a block may give its own
   nlohmann::json source;             ///< the file's JSON
 
   /// The swept fields of all blocks, in order of first appearance.
   std::vector<std::string> axisFields() const;
+  /// The points the blocks make, replicates included, before duplicates are merged.
+  double pointCount() const;
   /// True when some block runs its points more than once.
   bool hasReplicates() const;
   /// Canonical text of the command-line overrides ("" when none): with the name, the study's key.
@@ -85,7 +89,5 @@ std::vector<StudyPoint> expandStudy(const StudySpec& s);
 std::string hashText(const std::string& text);
 /// A point's id: the hash of its resolved scene without run.allow_small_target.
 std::string pointId(const nlohmann::json& resolved_scene);
-/// Parse JSON text, rejecting duplicate keys; syntax errors become one-line SceneErrors.
-nlohmann::json parseStrictJson(const std::string& text, const std::string& where);
 
 }  // namespace crater::sweep

@@ -12,6 +12,8 @@
 
 #include "util/config_reader.hpp"
 #include "scene/crater_plan.hpp"
+#include "scene/particle_count.hpp"
+#include "scene/setup.hpp"
 #include "run/simulation.hpp"
 #include "test_support.hpp"
 
@@ -82,6 +84,40 @@ TEST(CraterPlan, ParticleCountIsWhatTheRunBuilds) {
     sim.strike();
     EXPECT_EQ(plan["particles"]["total"].get<size_t>(), sim.particles().size()) << geometry;
     EXPECT_GT(plan["cost"]["steps_at_most"].get<long long>(), 0);
+  }
+}
+
+// The count is arithmetic on the lattice (nothing is allocated): it must be the lattice the run
+// builds, wall and projectile included, for every shape, geometry and mirror plane.
+TEST(CraterPlan, ArithmeticCountEqualsTheBuiltLatticeForEveryShape) {
+  const std::vector<std::pair<const char*, nlohmann::json>> patches = {
+      {"3d full", nlohmann::json::object()},
+      {"3d quarter", {{"symmetry", {{"x", true}, {"y", true}}}}},
+      {"3d half y", {{"symmetry", {{"y", true}}}}},
+      {"rz", {{"geometry", "rz"}}},
+      {"cylinder", {{"target", {{"shape", "cylinder"}, {"radius", 0.04}, {"depth", 0.03}}}}},
+      {"cylinder floor rz", {{"geometry", "rz"}, {"target", {{"shape", "cylinder"}, {"radius", 0.04}, {"walls", "floor"}}}}},
+      {"box", {{"target", {{"shape", "box"}, {"radius", nullptr}, {"size_x", 0.05}, {"size_y", 0.07}, {"depth", 0.03}}}}},
+      {"periodic box", {{"target", {{"shape", "box"}, {"radius", nullptr}, {"size_x", 0.05}, {"depth", 0.04}, {"periodic", true}}}}},
+      {"sphere projectile", {{"projectile", {{"shape", "sphere"}, {"radius", 0.006}, {"height", nullptr}}}}},
+      {"projectile narrower than h", {{"projectile", {{"radius", 0.003}}}, {"resolution", {{"h", 0.0055}}}}},
+      {"fine shell", {{"target", {{"shell", 0.008}}}, {"resolution", {{"h", 0.0031}}}}}};
+  for (const auto& [what, patch] : patches) {
+    auto j = testutil::smallImpactScene(0.04, 0.005, 0.001);
+    j.merge_patch(patch);
+    j["run"]["settle_time"] = 0.0;
+    const Scene s = parseScene(j);
+    const ParticleCount c = countParticles(s);
+    Particles P;
+    buildTarget(s, s.targetMaterial(), P);
+    size_t wall = 0;
+    for (size_t i = 0; i < P.size(); ++i) wall += P.fixed[i];
+    const size_t target = P.size();
+    const size_t proj = buildProjectile(s, s.projectileMaterial(), P);
+    EXPECT_TRUE(c.exact) << what;
+    EXPECT_EQ(c.target, double(target)) << what;
+    EXPECT_EQ(c.wall, double(wall)) << what;
+    EXPECT_EQ(c.projectile, double(proj)) << what;
   }
 }
 

@@ -37,6 +37,15 @@ void expectSameMetrics(const fs::path& a, const fs::path& b) {
   }
 }
 
+/// Every series of every point (packed: one row per point and series), in a fixed order.
+std::vector<std::string> allSeries(const fs::path& db_file) {
+  crater::db::Database db(db_file.string(), crater::db::Database::Mode::ReadOnly);
+  auto q = db.prepare("SELECT point_id, name, n, hex(x), hex(value) FROM series_packed ORDER BY point_id, name");
+  std::vector<std::string> out;
+  while (q.step()) out.push_back(q.text(0) + " " + q.text(1) + " " + q.text(2) + " " + q.text(3) + " " + q.text(4));
+  return out;
+}
+
 }  // namespace
 
 TEST(SweepResume, KilledDriverAndEngineLoseAndDuplicateNothing) {
@@ -128,7 +137,8 @@ TEST(SweepResume, KilledDriverAndEngineLoseAndDuplicateNothing) {
   EXPECT_EQ(count(db_file, "SELECT COUNT(*) FROM (SELECT point_id FROM attempts WHERE state = 'done' GROUP BY point_id HAVING COUNT(*) > 1)"), 0)
       << "a point was finished twice";
   EXPECT_EQ(count(db_file, "SELECT COUNT(*) FROM metrics"), count(ref_db, "SELECT COUNT(*) FROM metrics"));
-  EXPECT_EQ(count(db_file, "SELECT COUNT(*) FROM series"), count(ref_db, "SELECT COUNT(*) FROM series"));
+  EXPECT_GT(count(ref_db, "SELECT COUNT(*) FROM series_packed"), 0);
+  EXPECT_TRUE(allSeries(db_file) == allSeries(ref_db)) << "a series differs from the uninterrupted run's";
   EXPECT_GE(count(db_file, "SELECT COUNT(*) FROM metrics WHERE name = 'run.resumed' AND value = 1"), 1)
       << "no engine resumed from a checkpoint";
   expectSameMetrics(ref_db, db_file);

@@ -16,6 +16,7 @@ struct RunOptions {
   bool quiet = false;
   bool resume = false;
   bool allow_small_target = false;
+  double max_particles = 0;  ///< 0: from the scene (run.max_particles) or the machine's memory
 };
 void setupRun(CLI::App& app, RunOptions& o);
 int runRun(const RunOptions& o);
@@ -24,6 +25,7 @@ struct PlanOptions {
   std::string scene;
   std::vector<std::string> set;
   bool allow_small_target = false;
+  double max_particles = 0;
   bool json = false;
 };
 void setupPlan(CLI::App& app, PlanOptions& o);
@@ -37,7 +39,8 @@ struct SoundSpeedOptions {
 void setupSoundSpeed(CLI::App& app, SoundSpeedOptions& o);
 int runSoundSpeed(const SoundSpeedOptions& o);
 
-/// The scene's --set overrides, with --allow-small-target as one of them.
-std::vector<std::string> sceneOverrides(const std::vector<std::string>& set, bool allow_small_target);
+/// The scene's --set overrides, with --allow-small-target and --max-particles among them.
+std::vector<std::string> sceneOverrides(const std::vector<std::string>& set, bool allow_small_target,
+                                        double max_particles);
 
 }  // namespace crater::cli

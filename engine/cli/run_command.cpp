@@ -4,23 +4,77 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "cli/commands.hpp"
+#include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "run/simulation.hpp"
+#include "scene/crater_plan.hpp"
+#include "util/config_reader.hpp"
+#include "version.hpp"
 
 namespace crater::cli {
+
+namespace fs = std::filesystem;
 
 namespace {
 
 /// An exclusive lock on the output folder for the life of the process, so that two engines
 /// never write one run (a re-run driver, a resubmitted SLURM task). Released by the kernel
-/// when the process ends, however it ends.
-bool lockOutputFolder(const std::string& dir) {
-  std::filesystem::create_directories(dir);
-  const int fd = ::open((std::filesystem::path(dir) / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  return fd >= 0 && ::flock(fd, LOCK_EX | LOCK_NB) == 0;  // fd stays open on purpose
+/// when the process ends, however it ends. Returns 0, or the exit status after a message.
+int lockOutputFolder(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw SceneError("--out " + dir + ": cannot create the output folder (" + ec.message() + ")");
+  const int fd = ::open((fs::path(dir) / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw SceneError("--out " + dir + ": cannot write in the output folder (" + std::strerror(errno) + ")");
+  if (::flock(fd, LOCK_EX | LOCK_NB) == 0) return 0;  // fd stays open on purpose
+  std::fprintf(stderr, "crater: error: --out %s: another crater run is using this folder\n", dir.c_str());
+  return 3;
+}
+
+/// What --resume finds in the folder: 0 to run (resuming a checkpoint of this scene, or fresh),
+/// 1 when the run is already finished; a result or checkpoint of another scene is refused.
+int resumeState(const RunOptions& o, const Scene& s) {
+  const fs::path out(o.out);
+  const std::string key = s.resolved().dump();
+  if (fs::exists(out / "result.json")) {
+    nlohmann::json r;
+    try {
+      r = nlohmann::json::parse(readFile((out / "result.json").string()));
+    } catch (const nlohmann::json::exception&) {
+      throw SceneError("--resume: " + (out / "result.json").string() +
+                       " is damaged; remove it (or the folder) to run the scene again");
+    }
+    if (!r.contains("scene") || r["scene"].dump() != key)
+      throw SceneError("--resume: " + o.out + " holds the finished result of another scene; give another --out or "
+                       "remove the folder");
+    return 1;
+  }
+  const std::string ckpt = (out / "checkpoint.bin").string();
+  const CheckpointOwner owner = checkpointOwner(ckpt);
+  if (!owner.scene_key.empty() && owner.scene_key != key)
+    throw SceneError("--resume: " + ckpt + " belongs to another scene; give another --out or remove the folder");
+  if (!owner.commit.empty() && owner.commit != kCommit && !o.quiet)
+    std::fprintf(stderr, "crater: note: %s is of engine build %s, not %s: the run starts again\n", ckpt.c_str(),
+                 owner.commit.c_str(), kCommit);
+  return 0;
+}
+
+/// A fresh run replaces every output of an earlier one (a snapshot of another run must not stay
+/// beside the new result); other files (scene.json, engine.log of the sweep) stay.
+void clearOutputs(const std::string& dir) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    const bool output = n == "result.json" || n == "checkpoint.bin" || n == "profile.csv" || n == "energy.csv" ||
+                        n == "crater_history.csv" || n == "probes.csv" || n == "peak_acceleration.csv" ||
+                        n == "attenuation.csv" || (n.rfind("snapshot_", 0) == 0 && e.path().extension() == ".vtu");
+    if (output) fs::remove(e.path());
+  }
 }
 
 void warnCoarseProjectile(const Scene& s) {
@@ -35,6 +89,18 @@ void warnCoarseProjectile(const Scene& s) {
                    : "");
 }
 
+/// A run expected to take more than an hour says so before it starts.
+void noteCost(const Scene& s) {
+  const nlohmann::json plan = planScene(s);
+  const double wall = plan["cost"]["wall_s_at_most"].get<double>();
+  if (wall < 3600.0) return;
+  std::fprintf(stderr,
+               "crater: note: %llu particles, up to %lld steps: up to about %.3g h on 2 cores (crater plan shows the "
+               "estimate and cheaper models of the scene)\n",
+               plan["particles"]["total"].get<unsigned long long>(), plan["cost"]["steps_at_most"].get<long long>(),
+               wall / 3600.0);
+}
+
 }  // namespace
 
 void setupRun(CLI::App& app, RunOptions& o) {
@@ -46,21 +112,24 @@ void setupRun(CLI::App& app, RunOptions& o) {
   c->add_flag("--quiet", o.quiet, "no progress line or summary");
   c->add_flag("--allow-small-target", o.allow_small_target,
               "run a target below 1.5 x the predicted crater radius (same as --set run.allow_small_target=true)");
+  c->add_option("--max-particles", o.max_particles,
+                "run a scene of more particles than half of this machine's memory holds (same as --set "
+                "run.max_particles=N)")
+      ->check(CLI::Range(1.0, 1e15));
   c->add_flag("--resume", o.resume,
               "continue from OUT/checkpoint.bin if it belongs to this scene (bit-identical to an uninterrupted run)");
 }
 
 int runRun(const RunOptions& o) {
-  Scene s = loadScene(o.scene, sceneOverrides(o.set, o.allow_small_target));
-  if (!lockOutputFolder(o.out)) {
-    std::fprintf(stderr, "crater: error: --out %s: another crater run is using this folder\n", o.out.c_str());
-    return 3;
-  }
-  if (o.resume && std::filesystem::exists(std::filesystem::path(o.out) / "result.json")) {
+  Scene s = loadScene(o.scene, sceneOverrides(o.set, o.allow_small_target, o.max_particles));
+  if (const int rc = lockOutputFolder(o.out)) return rc;
+  if (o.resume && resumeState(o, s) == 1) {
     if (!o.quiet) std::printf("%s: already finished (result.json present)\n", o.out.c_str());
     return 0;
   }
+  if (!o.resume || !fs::exists(fs::path(o.out) / "checkpoint.bin")) clearOutputs(o.out);
   warnCoarseProjectile(s);
+  if (!o.quiet) noteCost(s);
   Simulation sim(std::move(s));
   crater::RunOptions ro;
   ro.out_dir = o.out;
@@ -68,17 +137,15 @@ int runRun(const RunOptions& o) {
   ro.progress = !o.quiet;
   ro.resume = o.resume;
   const RunResult res = sim.run(ro);
-  if (res.drewOnMissingEnergy())
-    std::fprintf(stderr,
-                 "crater: warning: the internal energy fell %.3g%% of the impact energy below the stored elastic "
-                 "energy (run.internal_energy_deficit): the kinetic energy came from a numerical instability, not "
-                 "from the impact; do not use this crater (seen in oblique impacts with the corrected gradient in "
-                 "the projectile's stress rate, numerics.kernel_correction = true; docs/validation.md)\n",
-                 100.0 * res.run.internal_energy_deficit);
-  if (!o.quiet)
-    std::printf("R_rim = %.4g m, d_c = %.4g m, %zu particles, %ld steps, %.3g s wall, energy error %.3g%%\n",
-                res.crater.rim_radius, res.crater.depth, res.run.particles, res.run.steps, res.run.wall_s,
-                100.0 * res.run.energy_error);
+  // Not only on a terminal: the sweep's engine.log keeps them (and the sweep reads result.json).
+  for (const auto& w : res.run.warnings) std::fprintf(stderr, "crater: warning: %s\n", w.c_str());
+  if (o.quiet) return 0;
+  if (res.crater.found)
+    std::printf("R_rim = %.4g m, d_c = %.4g m, ", res.crater.rim_radius, res.crater.depth);
+  else
+    std::printf("no crater rim found, ");
+  std::printf("%zu particles, %ld steps, %.3g s wall, energy error %.3g%%\n", res.run.particles, res.run.steps,
+              res.run.wall_s, 100.0 * res.run.energy_error);
   return 0;
 }
 

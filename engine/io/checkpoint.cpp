@@ -26,6 +26,21 @@ void saveCheckpoint(const std::string& file, const CheckpointOwner& owner,
   writeFileAtomic(file, buf.str());
 }
 
+CheckpointOwner checkpointOwner(const std::string& file) {
+  CheckpointOwner o;
+  std::ifstream in(file, std::ios::binary);
+  char magic[8];
+  if (!in || !in.read(magic, 8) || !std::equal(magic, magic + 8, kMagic)) return o;
+  try {
+    BinaryReader r(in);
+    r.get(o.commit);
+    r.get(o.scene_key);
+  } catch (const std::exception&) {
+    return CheckpointOwner{};
+  }
+  return o;
+}
+
 bool loadCheckpoint(const std::string& file, const CheckpointOwner& owner,
                     const std::function<void(BinaryReader&)>& state) {
   std::ifstream in(file, std::ios::binary);

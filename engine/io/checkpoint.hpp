@@ -16,6 +16,9 @@ struct CheckpointOwner {
   std::string scene_key;  ///< canonical scene text
 };
 
+/// Who a checkpoint file belongs to (empty fields: no file, or not a checkpoint).
+CheckpointOwner checkpointOwner(const std::string& file);
+
 void saveCheckpoint(const std::string& file, const CheckpointOwner& owner,
                     const std::function<void(BinaryWriter&)>& state);
 /// Reads the state when the file is a checkpoint of `owner`; false (nothing read) when it is

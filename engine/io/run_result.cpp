@@ -1,5 +1,7 @@
 #include "io/run_result.hpp"
 
+#include <cstdio>
+
 namespace crater {
 
 using nlohmann::json;
@@ -128,7 +130,10 @@ json runJson(const RunInfo& r) {
           {"dt_max_s", r.dt_max_s},
           {"max_target_speed_m_s", r.max_target_speed_m_s},
           {"threads", r.threads},
-          {"particle_steps_per_s", r.particle_steps_per_s}};
+          {"particle_steps_per_s", r.particle_steps_per_s},
+          {"host", r.host},
+          {"suspect", r.suspect},
+          {"warnings", r.warnings}};
 }
 
 RunInfo readRun(const json& j) {
@@ -146,6 +151,9 @@ RunInfo readRun(const json& j) {
   get(j, "internal_energy_deficit", r.internal_energy_deficit); get(j, "dt_min_s", r.dt_min_s);
   get(j, "dt_max_s", r.dt_max_s); get(j, "max_target_speed_m_s", r.max_target_speed_m_s);
   get(j, "threads", r.threads); get(j, "particle_steps_per_s", r.particle_steps_per_s);
+  get(j, "host", r.host);
+  get(j, "suspect", r.suspect);
+  get(j, "warnings", r.warnings);
   return r;
 }
 
@@ -240,6 +248,26 @@ RunResult RunResult::fromJson(const json& j) {
   r.has_diagnostics = sub(j, "diagnostics").is_object();
   if (r.has_diagnostics) r.diagnostics = readDiagnostics(j["diagnostics"]);
   return r;
+}
+
+std::vector<std::string> RunResult::warnings() const {
+  std::vector<std::string> w;
+  char b[320];
+  if (std::isfinite(run.energy_error) && run.energy_error > kEnergyErrorLimit) {
+    std::snprintf(b, sizeof b,
+                  "energy error %.3g%% of the impact energy, above %.3g%%: the budget does not close, the crater is "
+                  "not to be trusted",
+                  100 * run.energy_error, 100 * kEnergyErrorLimit);
+    w.push_back(b);
+  }
+  if (drewOnMissingEnergy()) {
+    std::snprintf(b, sizeof b,
+                  "the internal energy fell %.3g%% of the impact energy below the stored elastic energy "
+                  "(run.internal_energy_deficit): the motion came from a numerical instability, not the impact",
+                  100 * run.internal_energy_deficit);
+    w.push_back(b);
+  }
+  return w;
 }
 
 std::vector<std::pair<std::string, double>> RunResult::metrics() const {

@@ -44,6 +44,9 @@ struct RunInfo {
   double dt_min_s = kMissing, dt_max_s = kMissing, max_target_speed_m_s = kMissing;
   int threads = 0;
   double particle_steps_per_s = kMissing;
+  std::string host;        ///< the machine that finished the run
+  bool suspect = false;    ///< RunResult::warnings() is not empty
+  std::vector<std::string> warnings;
 };
 
 /// Where the impact energy is at the end, as fractions of it.
@@ -83,8 +86,14 @@ struct RunResult {
   /// fixed order: the metrics the sweep stores.
   std::vector<std::pair<std::string, double>> metrics() const;
   /// Motion drew on energy the run never had, beyond what the budget's own error can hide: an
-  /// instability, not physics (EnergyLog::deficit). The one place this rule lives.
+  /// instability, not physics (EnergyLog::deficit).
   bool drewOnMissingEnergy() const { return run.internal_energy_deficit > run.energy_error; }
+  /// Why this result should not be trusted ("" each: none): the energy budget off by more than
+  /// kEnergyErrorLimit of the impact energy, or motion that drew on missing energy. The one
+  /// place these rules live: the engine writes them into result.json (run.warnings, run.suspect),
+  /// `crater run` prints them, the sweep sets such points apart.
+  std::vector<std::string> warnings() const;
+  static constexpr double kEnergyErrorLimit = 0.05;
 };
 
 }  // namespace crater

@@ -1,5 +1,7 @@
 #include "materials/material_library.hpp"
 
+#include <set>
+
 #include "util/config_reader.hpp"
 
 namespace crater {
@@ -20,8 +22,10 @@ void MaterialLibrary::merge(const nlohmann::json& overrides, const std::string& 
     auto& e = entries_[it.key()];
     if (e.is_null() || e.contains("alias")) e = nlohmann::json::object();
     for (auto f = it.value().begin(); f != it.value().end(); ++f) e[f.key()] = f.value();
-    resolve(it.key(), p);  // validate now, so the error names the override
   }
+  // Validate once all are in, so that the error names the override (and aliases between the
+  // scene's own entries resolve).
+  for (auto it = overrides.begin(); it != overrides.end(); ++it) resolve(it.key(), path + "." + it.key());
 }
 
 bool MaterialLibrary::contains(const std::string& name) const { return entries_.contains(name); }
@@ -33,18 +37,27 @@ std::vector<std::string> MaterialLibrary::names() const {
 }
 
 std::string MaterialLibrary::canonical(const std::string& name, const std::string& path) const {
-  std::string n = name;
-  for (int depth = 0; depth < 4; ++depth) {
-    if (!entries_.contains(n)) {
-      std::string list;
-      for (const auto& k : names()) list += (list.empty() ? "" : ", ") + k;
-      throw SceneError(path + " = \"" + name + "\" is not a known material (known: " + list + ")");
-    }
+  auto known = [&] {
+    std::string list;
+    for (const auto& k : names()) list += (list.empty() ? "" : ", ") + k;
+    return list;
+  };
+  if (!entries_.contains(name))
+    throw SceneError(path + " = \"" + name + "\" is not a known material (known: " + known() + ")");
+  std::string n = name, chain = name;
+  std::set<std::string> seen{name};
+  while (true) {
     const auto& e = entries_.at(n);
     if (!e.contains("alias")) return n;
-    n = e.at("alias").get<std::string>();
+    if (!e["alias"].is_string()) throw SceneError("materials." + n + ".alias: expected a material name");
+    const std::string next = e["alias"].get<std::string>();
+    chain += " -> " + next;
+    if (!seen.insert(next).second) throw SceneError(path + " = \"" + name + "\": the aliases loop (" + chain + ")");
+    if (!entries_.contains(next))
+      throw SceneError(path + " = \"" + name + "\": materials." + n + " is an alias of \"" + next +
+                       "\", which is not a known material (known: " + known() + ")");
+    n = next;
   }
-  throw SceneError(path + ": alias chain too long");
 }
 
 Material MaterialLibrary::resolve(const std::string& name, double porosity, double poisson,

@@ -1,5 +1,6 @@
 // The result of a finished run (result.json) and its tables, from the simulation's state.
 #include <omp.h>
+#include <unistd.h>
 
 #include <cmath>
 
@@ -81,12 +82,17 @@ RunResult Simulation::makeResult(const CraterMetrics& cm, double wall) const {
   r.dt_max_s = watch_.dt_max;
   r.max_target_speed_m_s = watch_.max_speed_target;
   r.threads = omp_get_max_threads();
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  r.host = host;
   r.particle_steps_per_s = wall > settle_wall_ ? double(P_.size()) * steps_ / (wall - settle_wall_) : 0.0;
   // Where the impact energy is at the end (energy.csv's last row, as fractions of it).
   const EnergyBudget& last = energy_.records().back();
   const double e_imp = impact > 0.0 ? impact : 1.0;
   res.energy = {last.kinetic / e_imp, last.internal / e_imp, last.viscous_heat / e_imp, last.deviatoric_work / e_imp};
   res.scaling = scalingOf(res);
+  res.run.warnings = res.warnings();
+  res.run.suspect = !res.run.warnings.empty();
   res.has_diagnostics = true;
   res.diagnostics = diag_.finish(cm);
   return res;

@@ -3,9 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sph/particles.hpp"
 #include "pi_scaling.hpp"
-#include "scene/setup.hpp"
+#include "scene/particle_count.hpp"
 
 namespace crater {
 
@@ -18,29 +17,23 @@ constexpr double kSecondsPerParticleStep = 1.2e-6;
 
 namespace {
 
-/// Particles and cost of a scene as it would run: the same construction as the run.
+/// Particles and cost of a scene as it would run, counted on its lattice without building it.
 nlohmann::json particlesAndCost(const Scene& s) {
   const Material tm = s.targetMaterial();
-  Particles P;
-  buildTarget(s, tm, P);
-  size_t fixed = 0;
-  for (size_t i = 0; i < P.size(); ++i) fixed += P.fixed[i] ? 1 : 0;
-  const size_t target = P.size();
-  size_t projectile = 0;
+  const ParticleCount n = countParticles(s);
   double c = tm.granular.vp(tm.granular.rho0() * s.gravity * s.target.depth + 1.0);
-  if (s.projectile.present) {
-    const Material pm = s.projectileMaterial();
-    projectile = buildProjectile(s, pm, P);
-    c = std::max(c, pm.elastic.vp());
-  }
+  if (s.projectile.present) c = std::max(c, s.projectileMaterial().elastic.vp());
   const double speed = s.projectile.present ? s.projectile.speed : 0.0;
-  // The Courant step of docs/model.md 1 with the fastest signal at the start (usually the
+  // The Courant step (docs/model.md 1) with the fastest signal at the start (usually the
   // projectile's elastic wave); viscosity shortens it for a while after contact.
   const double dt = s.run.cfl * s.h / (c + speed);
   const double steps = s.run.end_time / dt;
-  const double wall = steps * double(P.size()) * kSecondsPerParticleStep;
+  const double wall = steps * n.total * kSecondsPerParticleStep;
   nlohmann::json j;
-  j["particles"] = {{"total", P.size()}, {"target", target}, {"wall", fixed}, {"projectile", projectile}};
+  auto count = [](double v) { return nlohmann::json(static_cast<unsigned long long>(std::llround(v))); };
+  j["particles"] = {{"total", count(n.total)}, {"target", count(n.target)}, {"wall", count(n.wall)},
+                    {"projectile", count(n.projectile)}, {"exact", n.exact}, {"memory_bytes", n.bytes},
+                    {"limit", count(particleLimit(s, n))}};
   j["cost"] = {{"time_step_s", dt},
                {"end_time_s", s.run.end_time},
                {"steps_at_most", std::llround(steps)},
@@ -139,7 +132,7 @@ nlohmann::json planScene(const Scene& s) {
 
 std::string describePlan(const nlohmann::json& j) {
   std::string out;
-  char line[512];
+  char line[1024];
   const auto& p = j["prediction"];
   if (p.contains("crater_radius_m")) {
     std::snprintf(line, sizeof line,
@@ -164,20 +157,25 @@ std::string describePlan(const nlohmann::json& j) {
   }
   const auto& n = j["particles"];
   const auto& k = j["cost"];
+  const bool over = n["total"].get<double>() > n["limit"].get<double>();
   std::snprintf(line, sizeof line,
-                "particles (%s): %zu (%zu target, %zu of them wall, %zu projectile)\n"
+                "particles (%s): %s%llu (%llu target, %llu of them wall, %llu projectile), about %.3g GB; limit "
+                "%llu%s\n"
                 "cost: time step ~%.3g s, at most %lld steps to %.3g s%s, about %.3g s wall on 2 cores (%.2g us per "
                 "particle-step)\n",
-                j["model"].get<std::string>().c_str(), n["total"].get<size_t>(), n["target"].get<size_t>(),
-                n["wall"].get<size_t>(), n["projectile"].get<size_t>(), k["time_step_s"].get<double>(),
-                k["steps_at_most"].get<long long>(), k["end_time_s"].get<double>(),
+                j["model"].get<std::string>().c_str(), n["exact"].get<bool>() ? "" : "about ",
+                n["total"].get<unsigned long long>(), n["target"].get<unsigned long long>(),
+                n["wall"].get<unsigned long long>(), n["projectile"].get<unsigned long long>(),
+                n["memory_bytes"].get<double>() / 1e9, n["limit"].get<unsigned long long>(),
+                over ? " (crater run refuses this; raise it with --max-particles or run.max_particles)" : "",
+                k["time_step_s"].get<double>(), k["steps_at_most"].get<long long>(), k["end_time_s"].get<double>(),
                 k["auto_end"].get<bool>() ? " (auto end: usually fewer)" : "", k["wall_s_at_most"].get<double>(),
                 1e6 * k["seconds_per_particle_step"].get<double>());
   out += line;
   if (!j["alternatives"].empty()) out += "the same scene modelled otherwise:\n";
   for (const auto& a : j["alternatives"]) {
-    std::snprintf(line, sizeof line, "  %-20s %8zu particles, about %.3g s wall: %s\n      (%s)\n",
-                  a["model"].get<std::string>().c_str(), a["particles"].get<size_t>(),
+    std::snprintf(line, sizeof line, "  %-20s %8llu particles, about %.3g s wall: %s\n      (%s)\n",
+                  a["model"].get<std::string>().c_str(), a["particles"].get<unsigned long long>(),
                   a["wall_s_at_most"].get<double>(), a["agreement"].get<std::string>().c_str(),
                   a["set"].get<std::string>().c_str());
     out += line;

@@ -63,6 +63,7 @@ nlohmann::json Scene::resolved() const {
                       {"allow_small_target", run.allow_small_target},
                       {"checkpoint_steps", run.checkpoint_steps}};
   if (run.settle_time < 0) r["settle_time"] = "auto"; else r["settle_time"] = run.settle_time;
+  if (run.max_particles > 0) r["max_particles"] = run.max_particles;  // only when given: ids stay
   j["run"] = r;
   j["diagnostics"] = {{"probe_depths", diagnostics.probe_depths}, {"probe_distances", diagnostics.probe_distances},
                       {"probe_interval", diagnostics.probe_interval}};

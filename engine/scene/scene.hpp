@@ -56,6 +56,9 @@ struct RunSpec {
   /// written. The rebuild happens whether or not a checkpoint is written, so a run resumed from
   /// a checkpoint is bit-identical to an uninterrupted one (0: never).
   int checkpoint_steps = 1000;
+  /// The most particles the run may have (0: what half of this machine's memory holds;
+  /// particle_count.hpp). Like allow_small_target, a permission: not part of a point's id.
+  long max_particles = 0;
 };
 
 /// Seismic probes (docs/model.md 6): every depth x every distance from the impact point, on the +x axis.

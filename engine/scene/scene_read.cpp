@@ -46,7 +46,7 @@ void readTarget(ObjectReader& root, Scene& s, bool& depth_given) {
 }
 
 void readProjectile(ObjectReader& root, Scene& s) {
-  if (!root.has("projectile")) {
+  if (!root.hasValue("projectile")) {
     s.projectile.present = false;  // "projectile": null or absent: an unstruck target
     return;
   }
@@ -111,6 +111,7 @@ void readRun(ObjectReader& root, Scene& s) {
   s.run.auto_end = r.boolean("auto_end", false);
   s.run.allow_small_target = r.boolean("allow_small_target", false);
   s.run.checkpoint_steps = static_cast<int>(r.integer("checkpoint_steps", 1000, 0, 100000000));
+  s.run.max_particles = r.integer("max_particles", 0, 0, 1000000000000000L);
   r.finish();
 }
 

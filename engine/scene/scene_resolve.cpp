@@ -2,6 +2,7 @@
 #include <string>
 
 #include "scene/crater_prediction.hpp"
+#include "scene/particle_count.hpp"
 #include "scene/scene.hpp"
 #include "util/config_reader.hpp"
 
@@ -10,7 +11,10 @@ namespace crater {
 void resolveScene(Scene& s) {
   if (s.targetMaterial().kind != MaterialKind::Granular)
     throw SceneError("target.material = \"" + s.target.material + "\" is not a granular material");
-  if (s.projectile.present) s.projectileMaterial();
+  if (s.projectile.present && s.projectileMaterial().kind != MaterialKind::Elastic)
+    throw SceneError("projectile.material = \"" + s.projectile.material +
+                     "\" is a granular material; the projectile must be an elastic solid (a library entry of kind "
+                     "\"elastic\", e.g. polycarbonate)");
   // An oblique projectile's stress rate takes the plain gradient unless the scene says otherwise:
   // with the corrected one, the sheared projectile gains energy from nowhere (measured at h =
   // r_p and h = r_p / 2; docs/validation.md, oblique impact). Vertical impacts keep the model's
@@ -51,6 +55,8 @@ void checkScene(const Scene& s) {
   if (s.projectile.present && s.projectile.radius < 0.5 * s.h)
     throw SceneError("projectile.radius = " + std::to_string(s.projectile.radius) +
                      " is below half the smoothing length h; no particle would represent it");
+  const std::string too_big = resourceProblem(s);
+  if (!too_big.empty()) throw SceneError(too_big);
 }
 
 Scene parseScene(const nlohmann::json& j) {

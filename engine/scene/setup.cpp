@@ -2,55 +2,10 @@
 
 #include <cmath>
 
+#include "scene/lattice.hpp"
 #include "util/config_reader.hpp"
 
 namespace crater {
-
-namespace {
-
-/// Lattice coordinates (k + 1/2) h covering [-half, half] (or [0, half] on a symmetry plane).
-std::vector<double> latticeAxis(double half, double h, bool positive_only) {
-  std::vector<double> c;
-  const long n = long(std::ceil(half / h)) + 1;
-  for (long k = positive_only ? 0 : -n; k < n; ++k) {
-    const double q = (double(k) + 0.5) * h;
-    if (std::abs(q) <= half + 1e-12 * h) c.push_back(q);
-  }
-  return c;
-}
-
-struct Placement {
-  bool inside = false, fixed = false;
-};
-
-Placement classify(const TargetSpec& T, double x, double y, double z) {
-  Placement p;
-  const double d = -z;  // depth below the free surface
-  const double rh = std::sqrt(x * x + y * y);
-  switch (T.shape) {
-    case TargetShape::Hemisphere: {
-      const double r = std::sqrt(rh * rh + z * z);
-      p.inside = r <= T.radius && d >= 0.0;
-      p.fixed = T.walls == WallKind::Shell ? r > T.radius - T.shell : d > T.radius - T.shell;
-      break;
-    }
-    case TargetShape::Cylinder:
-      p.inside = rh <= T.radius && d <= T.depth;
-      p.fixed = d > T.depth - T.shell || (T.walls == WallKind::Shell && rh > T.radius - T.shell);
-      break;
-    case TargetShape::Box: {
-      const double hx = 0.5 * T.size_x, hy = 0.5 * T.size_y;
-      p.inside = std::abs(x) <= hx && std::abs(y) <= hy && d <= T.depth;
-      const bool side = !T.periodic && T.walls == WallKind::Shell &&
-                        (std::abs(x) > hx - T.shell || std::abs(y) > hy - T.shell);
-      p.fixed = d > T.depth - T.shell || side;
-      break;
-    }
-  }
-  return p;
-}
-
-}  // namespace
 
 bool outsideContainer(const TargetSpec& T, const Vec3& x) {
   const double d = -x.z();
@@ -76,12 +31,10 @@ void buildTarget(const Scene& s, const Material& m, Particles& P) {
   T.shell = wallThickness(s);
   const double h = s.h;
   const bool rz = s.geometry == Geometry::RZ;
-  const double half_x = T.shape == TargetShape::Box ? 0.5 * T.size_x : T.radius;
-  const double half_y = T.shape == TargetShape::Box ? 0.5 * T.size_y : T.radius;
-  const double depth = T.shape == TargetShape::Hemisphere ? T.radius : T.depth;
+  const double half_x = targetHalfX(T), half_y = targetHalfY(T), depth = targetDepth(T);
   // Periodic boxes tile exactly: the lattice spans [-L/2, L/2) with no overlap at the seam.
-  const auto xs = latticeAxis(half_x, h, rz || s.symmetry_x);
-  const auto ys = rz ? std::vector<double>{0.0} : latticeAxis(half_y, h, s.symmetry_y);
+  const auto xs = latticeCoordinates(latticeAxis(half_x, h, rz || s.symmetry_x));
+  const auto ys = rz ? std::vector<double>{0.0} : latticeCoordinates(latticeAxis(half_y, h, s.symmetry_y));
   const double rho0 = m.granular.rho0();
   for (long k = 0;; ++k) {
     const double z = -(double(k) + 0.5) * h;
@@ -109,24 +62,16 @@ size_t buildProjectile(const Scene& s, const Material& m, Particles& P) {
   const Vec3 vel = pr.speed * Vec3(std::cos(th), 0.0, -std::sin(th));
   // Lowest layer one spacing above the target's top layer (at -h/2): the faces touch.
   const double z0 = 0.5 * h;
-  const double height = pr.shape == "sphere" ? 2.0 * pr.radius : pr.height;
-  const auto xs = latticeAxis(pr.radius, h, rz || s.symmetry_x);
-  const auto ys = rz ? std::vector<double>{0.0} : latticeAxis(pr.radius, h, s.symmetry_y);
+  const long layers = projectileLayers(pr, h);
+  const auto xs = latticeCoordinates(latticeAxis(pr.radius, h, rz || s.symmetry_x));
+  const auto ys = rz ? std::vector<double>{0.0} : latticeCoordinates(latticeAxis(pr.radius, h, s.symmetry_y));
   size_t added = 0;
   const size_t first = P.size();
-  for (long k = 0; (double(k) + 0.5) * h <= height + 1e-9 * h || k == 0; ++k) {
+  for (long k = 0; k < layers; ++k) {
     const double zc = z0 + double(k) * h;
     for (double y : ys)
       for (double x : xs) {
-        const double rh2 = x * x + y * y;
-        bool in;
-        if (pr.shape == "sphere") {
-          const double dz = (double(k) + 0.5) * h - pr.radius;
-          in = rh2 + dz * dz <= pr.radius * pr.radius * (1 + 1e-12);
-        } else {
-          in = rh2 <= pr.radius * pr.radius * (1 + 1e-12);
-        }
-        if (!in) continue;
+        if (!insideProjectile(pr, x, y, k, h)) continue;
         const double mass = rz ? 2.0 * M_PI * x * rho * h * h : rho * h * h * h;
         P.add(Vec3(x, y, zc), vel, rho, mass, kProjectileMaterial, false, kProjectile);
         ++added;
@@ -139,7 +84,7 @@ size_t buildProjectile(const Scene& s, const Material& m, Particles& P) {
     const std::vector<double> near_x = rz || s.symmetry_x ? std::vector<double>{0.5 * h} : std::vector<double>{-0.5 * h, 0.5 * h};
     const std::vector<double> near_y = rz ? std::vector<double>{0.0}
                                           : (s.symmetry_y ? std::vector<double>{0.5 * h} : std::vector<double>{-0.5 * h, 0.5 * h});
-    for (long k = 0; (double(k) + 0.5) * h <= height + 1e-9 * h || k == 0; ++k)
+    for (long k = 0; k < layers; ++k)
       for (double y : near_y)
         for (double x : near_x) {
           P.add(Vec3(x, y, z0 + double(k) * h), vel, rho, 1.0, kProjectileMaterial, false, kProjectile);

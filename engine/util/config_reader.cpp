@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <vector>
 
 namespace crater {
 
@@ -28,6 +30,13 @@ ObjectReader::ObjectReader(const nlohmann::json& j, std::string path) : j_(j), p
 }
 
 bool ObjectReader::has(const std::string& key) const {
+  used_.insert(key);
+  if (j_.contains(key) && j_.at(key).is_null())
+    throw SceneError(at(key) + ": null is not a value here (leave the field out for its default)");
+  return j_.contains(key);
+}
+
+bool ObjectReader::hasValue(const std::string& key) const {
   used_.insert(key);
   return j_.contains(key) && !j_.at(key).is_null();
 }
@@ -119,18 +128,116 @@ void applyOverride(nlohmann::json& doc, const std::string& assignment) {
   setFieldByPath(doc, path, value, "--set " + path);
 }
 
+namespace {
+
+/// The dotted path of the member being read at byte `offset` of JSON text ("" at the top): a
+/// syntax or range error names the field it is in.
+std::string pathAtOffset(const std::string& text, size_t offset) {
+  struct Frame {
+    bool object;
+    std::string key;
+    long index = 0;
+  };
+  std::vector<Frame> stack;
+  std::string str, pending;
+  bool in_string = false, escape = false, expect_key = false;
+  for (size_t i = 0; i < text.size() && i < offset; ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (escape) escape = false;
+      else if (c == '\\') escape = true;
+      else if (c == '"') { in_string = false; if (expect_key) pending = str; }
+      else str += c;
+      continue;
+    }
+    switch (c) {
+      case '"': in_string = true; str.clear(); break;
+      case '{': stack.push_back({true, "", 0}); expect_key = true; break;
+      case '[': stack.push_back({false, "", 0}); expect_key = false; break;
+      case '}': case ']': if (!stack.empty()) stack.pop_back(); expect_key = false; break;
+      case ':': if (!stack.empty() && stack.back().object) stack.back().key = pending; expect_key = false; break;
+      case ',':
+        if (!stack.empty() && stack.back().object) { expect_key = true; stack.back().key.clear(); }
+        else if (!stack.empty()) ++stack.back().index;
+        break;
+      default: break;
+    }
+  }
+  std::string path;
+  for (const Frame& f : stack) {
+    const std::string part = f.object ? f.key : "[" + std::to_string(f.index) + "]";
+    if (part.empty()) break;
+    path += (path.empty() || !f.object ? "" : ".") + part;
+  }
+  return path;
+}
+
+}  // namespace
+
+nlohmann::json parseStrictJson(const std::string& text, const std::string& where) {
+  // Duplicate keys are kept silently by most JSON readers (the last wins); in a scene or a study
+  // they are almost always a mistake, so they are refused with the key's path.
+  std::vector<std::set<std::string>> keys;
+  std::vector<std::string> path;
+  std::string last_key;
+  auto cb = [&](int, nlohmann::json::parse_event_t ev, nlohmann::json& parsed) {
+    switch (ev) {
+      case nlohmann::json::parse_event_t::object_start:
+        keys.emplace_back();
+        path.push_back(last_key);
+        last_key.clear();
+        break;
+      case nlohmann::json::parse_event_t::object_end:
+        keys.pop_back();
+        path.pop_back();
+        break;
+      case nlohmann::json::parse_event_t::key: {
+        last_key = parsed.get<std::string>();
+        if (!keys.back().insert(last_key).second) {
+          std::string p;
+          for (size_t i = 1; i < path.size(); ++i) p += path[i] + ".";
+          throw SceneError(where + ": " + p + last_key + ": duplicate key");
+        }
+        break;
+      }
+      case nlohmann::json::parse_event_t::array_start:
+        path.push_back(last_key);
+        break;
+      case nlohmann::json::parse_event_t::array_end:
+        path.pop_back();
+        break;
+      default:
+        break;
+    }
+    return true;
+  };
+  try {
+    return nlohmann::json::parse(text, cb);
+  } catch (const nlohmann::json::parse_error& e) {
+    std::string msg = e.what();
+    const auto p = msg.find("parse error");
+    if (p != std::string::npos) msg = msg.substr(p);
+    const std::string field = pathAtOffset(text, e.byte > 0 ? e.byte - 1 : 0);
+    throw SceneError(where + ": " + (field.empty() ? "" : field + ": ") + "not valid JSON: " + msg);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond a double ("number overflow parsing '1e400'"): find it to name its field.
+    std::string msg = e.what();
+    const auto q1 = msg.find('\''), q2 = msg.rfind('\'');
+    const std::string token = q1 != std::string::npos && q2 > q1 ? msg.substr(q1 + 1, q2 - q1 - 1) : "";
+    const size_t at = token.empty() ? std::string::npos : text.find(token);
+    const std::string field = at == std::string::npos ? "" : pathAtOffset(text, at);
+    throw SceneError(where + ": " + (field.empty() ? "" : field + ": ") + "the number " + token +
+                     " is beyond the range of a double (about 1.8e308)");
+  }
+}
+
+
 nlohmann::json parseJsonFile(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw SceneError(file + ": cannot open file");
   std::stringstream buf;
   buf << in.rdbuf();
-  try {
-    return nlohmann::json::parse(buf.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    std::string msg = e.what();
-    const auto p = msg.find("parse error");
-    throw SceneError(file + ": JSON syntax error: " + (p == std::string::npos ? msg : msg.substr(p)));
-  }
+  return parseStrictJson(buf.str(), file);
 }
 
 }  // namespace crater

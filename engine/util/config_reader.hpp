@@ -23,7 +23,10 @@ class ObjectReader {
   ObjectReader(const nlohmann::json& j, std::string path);
   /// The full path of a member, e.g. "target.porosity".
   std::string at(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  /// The member is given; a null member is an error (leave a field out for its default).
   bool has(const std::string& key) const;
+  /// The member is given and not null (for the fields where null means "none").
+  bool hasValue(const std::string& key) const;
   const nlohmann::json& raw(const std::string& key);
 
   /// A number in [lo, hi] (or [lo, hi) when hi_open), with a default when absent.
@@ -53,7 +56,10 @@ std::string rangeText(double lo, double hi, bool hi_open, bool lo_open);
 /// Apply "a.b.c=value" to a JSON document (value parsed as JSON, else taken as a string).
 void applyOverride(nlohmann::json& doc, const std::string& assignment);
 
-/// Parse JSON text, turning syntax errors into a one-line SceneError naming the file.
+/// Parse JSON text, rejecting duplicate keys; a syntax error (a number out of range too) is a
+/// one-line SceneError naming `where` and the field it is in.
+nlohmann::json parseStrictJson(const std::string& text, const std::string& where);
+/// A JSON file, parsed as parseStrictJson does.
 nlohmann::json parseJsonFile(const std::string& file);
 
 }  // namespace crater

@@ -35,6 +35,7 @@ int runResults(const StudyArgs& a) {
       {"particles", "run.particles"},           {"steps", "run.steps"},
       {"wall_s", "run.wall_s"}};
   t.header.push_back("status");
+  t.header.push_back("quality");  // "suspect": RunResult::warnings (energy budget off, instability)
   for (const auto& m : metrics) t.header.push_back(m.first);
   db::Statement q = s.db->prepare("SELECT value FROM metrics WHERE point_id = ?1 AND name = ?2");
   for (const auto& p : store.points(s.study)) {
@@ -43,6 +44,9 @@ int runResults(const StudyArgs& a) {
     for (const auto& ax : axes)
       row.push_back(c.contains(ax) ? valueText(c[ax]) : ax == "replicate" ? "" : valueText(valueAt(scene, ax)));
     row.push_back(db::toString(p.status));
+    const std::string result = p.status == db::PointStatus::Done ? store.resultJson(p.id) : "";
+    row.push_back(result.empty() ? ""
+                  : RunResult::fromJson(nlohmann::json::parse(result)).warnings().empty() ? "ok" : "suspect");
     for (const auto& m : metrics) {
       q.bind(1, p.id).bind(2, m.second);
       row.push_back(q.step() && !q.isNull(0) ? fmt(q.real(0), "%.6g") : "");
@@ -69,7 +73,7 @@ int runQuery(const QueryArgs& a) {
              "JOIN study_points sp ON sp.point_id = p.id WHERE sp.study_id = " + id);
   s.db->exec("CREATE TEMP VIEW study_metrics AS SELECT m.* FROM metrics m "
              "JOIN study_points sp ON sp.point_id = m.point_id WHERE sp.study_id = " + id);
-  db::Statement q = s.db->prepare(a.sql);
+  db::Statement q = s.db->prepareQuery(a.sql);
   Table t;
   for (int k = 0; k < q.columns(); ++k) t.header.push_back(q.name(k));
   while (q.step()) {
