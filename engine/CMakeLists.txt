@@ -15,6 +15,7 @@ add_library(craterlab_engine STATIC
   sph/rates.cpp
   sph/neighbour_list.cpp
   sph/integrator.cpp
+  sph/block_integrator.cpp
   scene/scene.cpp
   scene/scene_read.cpp
   scene/scene_resolve.cpp

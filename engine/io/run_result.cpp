@@ -136,6 +136,15 @@ json runJson(const RunInfo& r) {
           {"warnings", r.warnings}};
 }
 
+/// Individual time steps: the bins' step counts (only for runs that used them).
+void putTimeSteps(json& run, const RunInfo& r) {
+  if (r.steps_per_bin.empty()) return;
+  long total = 0;
+  for (long k : r.steps_per_bin) total += k;
+  run["time_steps"] = {{"scheme", "individual"}, {"cycles", r.steps}, {"particle_steps", total},
+                       {"steps_per_bin", r.steps_per_bin}, {"particle_evaluations", r.particle_evaluations}};
+}
+
 RunInfo readRun(const json& j) {
   RunInfo r;
   get(j, "particles", r.particles); get(j, "moving_particles", r.moving_particles);
@@ -154,6 +163,9 @@ RunInfo readRun(const json& j) {
   get(j, "host", r.host);
   get(j, "suspect", r.suspect);
   get(j, "warnings", r.warnings);
+  const json& ts = sub(j, "time_steps");
+  get(ts, "steps_per_bin", r.steps_per_bin);
+  get(ts, "particle_evaluations", r.particle_evaluations);
   return r;
 }
 
@@ -223,6 +235,7 @@ json RunResult::toJson() const {
                        {"impact_energy_J", projectile.impact_energy_J},
                        {"modelled_fraction", projectile.modelled_fraction}};
   res["run"] = runJson(run);
+  putTimeSteps(res["run"], run);
   res["energy"] = {{"kinetic_fraction", energy.kinetic}, {"internal_fraction", energy.internal},
                    {"viscous_heat_fraction", energy.viscous_heat}, {"deviatoric_work_fraction", energy.deviatoric_work}};
   if (scaling.known) res["scaling"] = scalingJson(scaling);

@@ -45,6 +45,10 @@ struct RunInfo {
   int threads = 0;
   double particle_steps_per_s = kMissing;
   std::string host;        ///< the machine that finished the run
+  /// numerics.time_steps = "individual": particle steps taken per bin (bin k: the cycle / 2^k)
+  /// and the rate evaluations counted in particles; empty and 0 for global steps.
+  std::vector<long> steps_per_bin;
+  double particle_evaluations = 0.0;
   bool suspect = false;    ///< RunResult::warnings() is not empty
   std::vector<std::string> warnings;
 };

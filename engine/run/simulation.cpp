@@ -122,12 +122,16 @@ void Simulation::strike() {
 }
 
 double Simulation::step(double dt_max) {
-  const double dt = integ_.step(P_, ev_, dt_max);
+  const bool individual = scene_.individual_steps;
+  const double dt = individual ? block_.cycle(P_, ev_, dt_max) : integ_.step(P_, ev_, dt_max);
   t_ += dt;
   ++steps_;
-  if (dt < dt_max) watch_.dt_min = std::min(watch_.dt_min, dt);  // a step cut to land on an output time is not a collapse
+  // A step cut to land on an output time is not a collapse; with individual steps the shortest
+  // particle step of the cycle is what shrinks.
+  const double shortest = individual ? block_.shortestStep() : dt;
+  if (individual || dt < dt_max) watch_.dt_min = std::min(watch_.dt_min, shortest);
   watch_.dt_max = std::max(watch_.dt_max, dt);
-  const Rates& r = integ_.lastRates();
+  const Rates& r = individual ? block_.lastRates() : integ_.lastRates();
   diag_.afterStep(t_, P_, r, ev_);
   double vmax = 0.0, amax = 0.0;
   bool finite = true;
@@ -142,7 +146,7 @@ double Simulation::step(double dt_max) {
   if (!finite)
     throw std::runtime_error("non-finite particle state at t = " + std::to_string(t_) + " s (step " +
                              std::to_string(steps_) + ")");
-  if (!(dt > 0.0) || (dt < dt_max && dt < 1e-14)) throw std::runtime_error("time step collapsed to " + std::to_string(dt) + " s");
+  if (!(dt > 0.0) || (shortest < dt_max && shortest < 1e-14)) throw std::runtime_error("time step collapsed to " + std::to_string(dt) + " s");
   return dt;
 }
 

@@ -16,6 +16,7 @@
 #include "measure/energy_log.hpp"
 #include "measure/run_watch.hpp"
 #include "scene/scene.hpp"
+#include "sph/block_integrator.hpp"
 #include "sph/integrator.hpp"
 #include "sph/rates.hpp"
 
@@ -76,6 +77,8 @@ class Simulation {
   double settleTime() const { return settle_time_; }
   double impactEnergy() const { return energy_.impactEnergy(); }
   double projectileMass() const;
+  /// Individual time steps: the particle steps taken per bin so far (empty for global steps).
+  const std::vector<long>& stepsPerBin() const { return block_.steps_per_bin; }
   /// Max |E(t) - E(0)| / impact kinetic energy over the recorded budget (EnergyLog::error).
   double energyError() const { return energy_.error(); }
   /// Energy that motion drew on and the run never had (EnergyLog::deficit).
@@ -86,7 +89,8 @@ class Simulation {
   std::vector<Material> materials_;
   SolverConfig cfg_;
   RateEvaluator ev_;
-  Integrator integ_;
+  Integrator integ_;        ///< numerics.time_steps = "global"
+  BlockIntegrator block_;   ///< numerics.time_steps = "individual"
   Particles P_;
   double t_ = 0.0;
   long steps_ = 0;

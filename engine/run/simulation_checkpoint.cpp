@@ -27,6 +27,8 @@ void Simulation::saveState(BinaryWriter& w) const {
   w.put(initial_profile_.bin); w.put(initial_profile_.r); w.put(initial_profile_.z);
   P_.forEachField([&](size_t, const auto& a) { w.put(a); });
   diag_.save(w);
+  w.put(block_.steps_per_bin);
+  w.put(block_.particle_evaluations);
 }
 
 void Simulation::loadState(BinaryReader& r) {
@@ -48,6 +50,12 @@ void Simulation::loadState(BinaryReader& r) {
   r.get(initial.bin); r.get(initial.r); r.get(initial.z);
   P.forEachField([&](size_t, auto& a) { r.get(a); });
   diag.load(r);
+  std::vector<long> bins;
+  double evaluations = 0.0;
+  r.get(bins);
+  r.get(evaluations);
+  block_.steps_per_bin = bins;
+  block_.particle_evaluations = evaluations;
   t_ = t; steps_ = steps; settle_time_ = settle_time; wall_internal0_ = wall_internal0;
   segment_ = segment; settle_wall_ = settle_wall; attempts_ = attempts; wall_before_ = wall_before;
   watch_ = watch;

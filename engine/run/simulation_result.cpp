@@ -82,6 +82,11 @@ RunResult Simulation::makeResult(const CraterMetrics& cm, double wall) const {
   r.dt_max_s = watch_.dt_max;
   r.max_target_speed_m_s = watch_.max_speed_target;
   r.threads = omp_get_max_threads();
+  if (scene_.individual_steps) {
+    r.steps_per_bin = block_.steps_per_bin;
+    while (!r.steps_per_bin.empty() && r.steps_per_bin.back() == 0) r.steps_per_bin.pop_back();
+    r.particle_evaluations = block_.particle_evaluations;
+  }
   char host[256] = {0};
   gethostname(host, sizeof host - 1);
   r.host = host;

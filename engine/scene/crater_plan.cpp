@@ -126,6 +126,7 @@ nlohmann::json planScene(const Scene& s) {
   j["particles"] = pc["particles"];
   j["cost"] = pc["cost"];
   j["model"] = modelName(s);
+  if (!s.geometry_reason.empty()) j["geometry_auto"] = s.geometry_reason;
   j["alternatives"] = alternatives(s);
   return j;
 }
@@ -172,6 +173,7 @@ std::string describePlan(const nlohmann::json& j) {
                 k["auto_end"].get<bool>() ? " (auto end: usually fewer)" : "", k["wall_s_at_most"].get<double>(),
                 1e6 * k["seconds_per_particle_step"].get<double>());
   out += line;
+  if (j.contains("geometry_auto")) out += "geometry auto: " + j["geometry_auto"].get<std::string>() + "\n";
   if (!j["alternatives"].empty()) out += "the same scene modelled otherwise:\n";
   for (const auto& a : j["alternatives"]) {
     std::snprintf(line, sizeof line, "  %-20s %8llu particles, about %.3g s wall: %s\n      (%s)\n",

@@ -34,6 +34,7 @@ nlohmann::json Scene::resolved() const {
   nlohmann::json j;
   j["geometry"] = geometry == Geometry::RZ ? "rz" : "3d";
   j["symmetry"] = {{"x", symmetry_x}, {"y", symmetry_y}};
+  if (!geometry_reason.empty()) j["geometry_auto"] = geometry_reason;  // what "auto" chose and why
   nlohmann::json t = {{"shape", shapeName(target.shape)}, {"shell", target.shell},
                       {"walls", target.walls == WallKind::Floor ? "floor" : "shell"},
                       {"material", target.material}, {"porosity", target.porosity}, {"poisson", target.poisson}};
@@ -58,6 +59,8 @@ nlohmann::json Scene::resolved() const {
   // its study point id).
   j["numerics"] = {{"kernel_correction", kernel_correction && !correct_projectile ? nlohmann::json("target")
                                                                                  : nlohmann::json(kernel_correction)}};
+  // Only when chosen: the runs of the global scheme keep their canonical text (and ids).
+  if (individual_steps) j["numerics"]["time_steps"] = "individual";
   nlohmann::json r = {{"end_time", run.end_time}, {"cfl", run.cfl}, {"energy_interval", run.energy_interval},
                       {"snapshots", run.snapshots}, {"auto_end", run.auto_end},
                       {"allow_small_target", run.allow_small_target},

@@ -70,6 +70,10 @@ struct DiagnosticsSpec {
 
 struct Scene {
   Geometry geometry = Geometry::ThreeD;
+  /// "geometry": "auto": resolveScene chooses the cheapest model that gives this scene's result
+  /// (rz, or the 3d quarter or half through mirror planes) and says why in geometry_reason.
+  bool geometry_auto = false;
+  std::string geometry_reason;
   bool symmetry_x = false;  ///< mirror plane x = 0 (3d only)
   bool symmetry_y = false;  ///< mirror plane y = 0 (3d only)
   TargetSpec target;
@@ -86,6 +90,9 @@ struct Scene {
   /// (docs/validation.md, oblique impact).
   bool correct_projectile = true;
   bool correct_projectile_given = false;  ///< numerics.kernel_correction was given
+  /// numerics.time_steps: "global" (one step for all, the smallest stable one) or "individual"
+  /// (each particle its own power-of-two step: sph/block_integrator.hpp).
+  bool individual_steps = false;
   RunSpec run;
   DiagnosticsSpec diagnostics;
   MaterialLibrary library = MaterialLibrary::builtin();

@@ -90,6 +90,7 @@ void readNumerics(ObjectReader& root, Scene& s) {
     s.correct_projectile = true;  // true means everywhere
     s.correct_projectile_given = true;
   }
+  s.individual_steps = n.choice("time_steps", "global", {"global", "individual"}) == "individual";
   n.finish();
 }
 
@@ -142,7 +143,14 @@ Scene readScene(const nlohmann::json& j) {
   Scene s;
   s.source = j;
   ObjectReader root(j, "");
-  s.geometry = root.choice("geometry", "3d", {"3d", "rz"}) == "rz" ? Geometry::RZ : Geometry::ThreeD;
+  const std::string geometry = root.choice("geometry", "3d", {"3d", "rz", "auto"});
+  s.geometry = geometry == "rz" ? Geometry::RZ : Geometry::ThreeD;
+  s.geometry_auto = geometry == "auto";
+  // A resolved scene (a study point's scene.json) records what "auto" chose, and keeps it.
+  if (root.has("geometry_auto")) {
+    if (s.geometry_auto) throw SceneError("geometry_auto: the record of an \"auto\" choice; give it with geometry 3d or rz");
+    s.geometry_reason = root.string("geometry_auto", "");
+  }
   if (root.has("materials")) s.library.merge(root.raw("materials"));
   if (root.has("symmetry")) {
     auto sym = root.object("symmetry");
@@ -151,6 +159,8 @@ Scene readScene(const nlohmann::json& j) {
     sym.finish();
     if (s.geometry == Geometry::RZ && (s.symmetry_x || s.symmetry_y))
       throw SceneError("symmetry: mirror planes apply to geometry \"3d\" only (rz is already axisymmetric)");
+    if (s.geometry_auto && (s.symmetry_x || s.symmetry_y))
+      throw SceneError("symmetry: geometry \"auto\" chooses the mirror planes; give geometry \"3d\" to set them");
   }
   readTarget(root, s, s.target.depth_given);
   readProjectile(root, s);

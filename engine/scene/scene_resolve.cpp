@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -8,7 +9,41 @@
 
 namespace crater {
 
+namespace {
+
+/// geometry "auto": the cheapest model that gives the scene's result. rz for a vertical impact
+/// on a round target whose projectile is at least two lattice rings across its radius (r_p / h
+/// >= 1.5; measured: rz within 2.2 +- 0.7% of the 3d quarter's rim at r_p / h = 2, 7.7 +- 3.4%
+/// below it at r_p / h = 1, docs/validation.md); else the 3d quarter through x = 0 and y = 0
+/// for a vertical impact, the half through the plane of incidence y = 0 for an oblique one (the
+/// full target's result to round-off); a periodic box has no mirror plane.
+void chooseGeometry(Scene& s) {
+  const bool vertical = !s.projectile.present || s.projectile.angle_deg == 90.0;
+  const bool round = s.target.shape != TargetShape::Box;
+  const long rings = s.projectile.present ? long(std::floor(s.projectile.radius / s.h + 0.5)) : 2;
+  char why[256];
+  if (vertical && round && rings >= 2) {
+    s.geometry = Geometry::RZ;
+    std::snprintf(why, sizeof why, "rz: a vertical impact on a round target, the projectile %ld lattice rings across "
+                  "its radius (r_p / h = %.3g >= 1.5)", rings, s.projectile.present ? s.projectile.radius / s.h : 0.0);
+  } else if (s.target.periodic) {
+    std::snprintf(why, sizeof why, "3d full: a periodic box has no mirror plane");
+  } else if (vertical) {
+    s.symmetry_x = s.symmetry_y = true;
+    std::snprintf(why, sizeof why, "3d quarter (x = 0, y = 0): a vertical impact%s",
+                  round ? " whose projectile is under two lattice rings across its radius (rz needs r_p / h >= 1.5)"
+                        : " on a box");
+  } else {
+    s.symmetry_y = true;
+    std::snprintf(why, sizeof why, "3d half (y = 0): an oblique impact, the plane of incidence its mirror plane");
+  }
+  s.geometry_reason = why;
+}
+
+}  // namespace
+
 void resolveScene(Scene& s) {
+  if (s.geometry_auto) chooseGeometry(s);
   if (s.targetMaterial().kind != MaterialKind::Granular)
     throw SceneError("target.material = \"" + s.target.material + "\" is not a granular material");
   if (s.projectile.present && s.projectileMaterial().kind != MaterialKind::Elastic)

@@ -116,6 +116,7 @@ SolverConfig solverConfigFor(const Scene& s, const Material& target) {
   c.cfl = s.run.cfl;
   c.kernel_correction = s.kernel_correction;
   c.correct_projectile = s.correct_projectile;
+  c.neighbour_signal = s.individual_steps;
   // Floor: the bulk sound speed at the lithostatic pressure one smoothing length deep (docs/model.md 3).
   const double rho0 = target.granular.rho0();
   const double pf = std::max(rho0 * s.gravity * s.h, 1.0);

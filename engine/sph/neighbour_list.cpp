@@ -99,6 +99,8 @@ void RateEvaluator::rebuild(const Particles& P) {
         if ((pos[packed_src_[kj]] - xi).squaredNorm() < reach2) L.push_back(kj);
       }
   }
+  row_of_.assign(n, 0);
+  for (size_t r = 0; r < real_slots_.size(); ++r) row_of_[packed_src_[real_slots_[r]]] = uint32_t(r);
   list_start_.assign(real_slots_.size() + 1, 0);
   for (size_t r = 0; r < lists.size(); ++r) list_start_[r + 1] = list_start_[r] + uint32_t(lists[r].size());
   list_.resize(list_start_.back());

@@ -78,11 +78,13 @@ struct Rates {
   std::vector<double> drho, du;
   std::vector<double> du_viscous, du_deviatoric;  ///< the Pi and S parts of du (Particles::u_viscous)
   std::vector<Mat3> dS;
-  double dt_limit = 0.0;       ///< stable step from this evaluation (min over particles)
+  std::vector<double> dt;      ///< each particle's stable step
+  double dt_limit = 0.0;       ///< stable step from this evaluation (min over the evaluated particles)
   /// The rates of Particles::evolvedScalars, in its order.
   auto scalarRates() const { return std::tie(drho, du, du_viscous, du_deviatoric); }
   void resize(size_t n) {
     dv.resize(n); drho.resize(n); du.resize(n); du_viscous.resize(n); du_deviatoric.resize(n); dS.resize(n);
+    dt.resize(n);
   }
 };
 

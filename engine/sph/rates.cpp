@@ -16,7 +16,7 @@ double RateEvaluator::sphMass(const Particles& P, size_t i) const {
   return P.mass[i];
 }
 
-void RateEvaluator::computeEos(const Particles& P, EosState& eos) const {
+void RateEvaluator::computeEos(const Particles& P, EosState& eos, const std::vector<uint8_t>* needed) const {
   const size_t n = P.size();
   eos.p.resize(n);
   eos.c.resize(n);
@@ -24,6 +24,7 @@ void RateEvaluator::computeEos(const Particles& P, EosState& eos) const {
   eos.G.resize(n);
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) {
+    if (needed && !(*needed)[i]) continue;
     const Material& m = materials_[P.material[i]];
     if (m.kind == MaterialKind::Granular) {
       const double p = m.granular.pressure(P.rho[i]);
@@ -58,6 +59,7 @@ struct PairSums {
   double B[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  ///< sum m_j (v_j - v_i) (x) gradW
   double M[6] = {0, 0, 0, 0, 0, 0};                   ///< sum V_j gradW (x) (x_j - x_i): xx yy zz xy xz yz
   double ax = 0, ay = 0, az = 0, du = 0, du_visc = 0, mu_max = 0, gr = 0;
+  double cs_max = 0;  ///< the fastest signal speed among the neighbours
   int count = 0;
 };
 
@@ -73,6 +75,7 @@ inline void addPair(const NeighbourData& a, const NeighbourData& b, const PairCo
   const double r2 = dx * dx + dy * dy + dz * dz;
   if (r2 >= k.rc2) return;
   ++s.count;
+  s.cs_max = std::max(s.cs_max, b.cs);
   const double W = k.norm * std::exp(-r2 * k.inv_h2);
   const double F = -2.0 * k.inv_h2 * W;          // grad_i W = F (x_i - x_j)
   const double gx = F * dx, gy = F * dy, gz = F * dz;
@@ -152,12 +155,13 @@ inline void addPair(const NeighbourData& a, const NeighbourData& b, const PairCo
 
 }  // namespace
 
-void RateEvaluator::packNeighbourData(const Particles& P) {
+void RateEvaluator::packNeighbourData(const Particles& P, const std::vector<uint8_t>* needed) {
   const size_t n = P.size();
   data_.resize(n);
   const bool rz = cfg_.geometry == Geometry::RZ;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) {
+    if (needed && !(*needed)[i]) continue;
     NeighbourData& d = data_[i];
     d.x = P.x[i].x(); d.y = P.x[i].y(); d.z = P.x[i].z();
     d.vx = P.v[i].x(); d.vy = P.v[i].y(); d.vz = P.v[i].z();
@@ -165,6 +169,7 @@ void RateEvaluator::packNeighbourData(const Particles& P) {
     d.m = sphMass(P, i);
     d.V = d.m / d.rho;
     d.c = eos_.c[i];
+    d.cs = eos_.c_signal[i];
     const double ir2 = 1.0 / (d.rho * d.rho);
     d.pr = eos_.p[i] * ir2;
     const Mat3& S = P.S[i];
@@ -182,12 +187,20 @@ void RateEvaluator::packNeighbourData(const Particles& P) {
   }
 }
 
-void RateEvaluator::evaluate(const Particles& P, Rates& out) {
+void RateEvaluator::evaluate(const Particles& P, Rates& out) { evaluateSome(P, out, nullptr, nullptr); }
+
+void RateEvaluator::evaluate(const Particles& P, Rates& out, const std::vector<uint8_t>& active,
+                             const std::vector<uint8_t>& needed) {
+  evaluateSome(P, out, &active, &needed);
+}
+
+void RateEvaluator::evaluateSome(const Particles& P, Rates& out, const std::vector<uint8_t>* active,
+                                 const std::vector<uint8_t>* needed) {
   const size_t n = P.size();
-  computeEos(P, eos_);
+  computeEos(P, eos_, needed);
   out.resize(n);
-  neighbours_.assign(n, 0);
-  packNeighbourData(P);
+  neighbours_.resize(n, 0);
+  packNeighbourData(P, needed);
   if (needsRebuild(P)) rebuild(P);
   // The packed copy in the list's sorted order, ghosts refreshed from their sources.
   packed_.resize(packed_src_.size());
@@ -196,12 +209,12 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out) {
     const uint32_t s = packed_src_[k];
     packed_[k] = s < n ? data_[s] : ghostData(ghosts_[s - n]);
   }
-  if (cfg_.geometry == Geometry::RZ) pairLoop<true>(P, out);
-  else pairLoop<false>(P, out);
+  if (cfg_.geometry == Geometry::RZ) pairLoop<true>(P, out, active);
+  else pairLoop<false>(P, out, active);
 }
 
 template <bool RZ>
-void RateEvaluator::pairLoop(const Particles& P, Rates& out) {
+void RateEvaluator::pairLoop(const Particles& P, Rates& out, const std::vector<uint8_t>* active) {
   const PairConstants k{cfg_.h, cfg_.h * cfg_.h, kernel_.radius2(), kernel_.norm(), kernel_.invH2(),
                         cfg_.alpha, cfg_.beta, cfg_.axisRadius()};
   double dt_min = std::numeric_limits<double>::infinity();
@@ -209,13 +222,15 @@ void RateEvaluator::pairLoop(const Particles& P, Rates& out) {
   for (size_t r = 0; r < real_slots_.size(); ++r) {
     const uint32_t ki = real_slots_[r];
     const size_t i = packed_src_[ki];
+    if (active && !(*active)[i]) continue;
     const NeighbourData& a = packed_[ki];
     PairSums s;
     const double inv_ri = RZ ? 1.0 / std::max(a.x, k.axis_r) : 1.0;
     const double ri = 1.0 / inv_ri;  // r-z: the regularised radius of i (as the weights see it)
     for (uint32_t q = list_start_[r]; q < list_start_[r + 1]; ++q) addPair<RZ>(a, packed_[list_[q]], k, inv_ri, ri, s);
     neighbours_[i] = s.count;
-    dt_min = std::min(dt_min, finishParticle<RZ>(P, i, a, s, out));
+    out.dt[i] = finishParticle<RZ>(P, i, a, s, out);
+    dt_min = std::min(dt_min, out.dt[i]);
   }
   out.dt_limit = dt_min;
 }
@@ -269,7 +284,7 @@ double RateEvaluator::finishParticle(const Particles& P, size_t i, const Neighbo
   if (cfg_.damping_rate > 0.0) acc -= cfg_.damping_rate * P.v[i];
   if (P.fixed[i]) acc.setZero();
   out.dv[i] = acc;
-  return stableStep(P, i, div, s.mu_max, acc);
+  return stableStep(P, i, div, s.mu_max, s.cs_max, acc);
 }
 
 Mat3 RateEvaluator::strainRateGradient(const Particles& P, size_t i, const Mat3& Ap, const double M[6],
@@ -292,10 +307,14 @@ Mat3 RateEvaluator::strainRateGradient(const Particles& P, size_t i, const Mat3&
   return gradv;
 }
 
-double RateEvaluator::stableStep(const Particles& P, size_t i, double div, double mu_max, const Vec3& acc) const {
-  // Courant with |div v|, viscosity, force (docs/model.md 1; Monaghan 1989).
+double RateEvaluator::stableStep(const Particles& P, size_t i, double div, double mu_max, double cs_max,
+                                 const Vec3& acc) const {
+  // Courant with |div v|, viscosity, force (docs/model.md 1; Monaghan 1989). With individual
+  // steps the signal speed is the fastest among the particle and its neighbours: a shock's
+  // stiffened sand (c ~ 1 km/s at tens of MPa) sets the step of the quiet sand it is about to
+  // reach, as the one global step (the minimum over all particles) does implicitly.
   const double h = cfg_.h;
-  const double cs = eos_.c_signal[i];
+  const double cs = cfg_.neighbour_signal ? std::max(eos_.c_signal[i], cs_max) : eos_.c_signal[i];
   double dt_i = cfg_.cfl * h / (cs + h * std::abs(div));
   // Viscous limit (Monaghan 1989 terms) beside, not on top of, the Courant signal speed, so that
   // at rest the Courant step of the model governs.

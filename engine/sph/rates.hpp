@@ -20,6 +20,7 @@ struct NeighbourData {
   double V;      ///< m / rho
   double rho;
   double c;      ///< bulk sound speed (artificial viscosity)
+  double cs;     ///< signal speed of the time step (the projectile's P-wave, the sand's floored c)
   double pr;     ///< p / rho^2
   double T[6];   ///< sigma / rho^2: xx, yy, zz, xy, xz, yz
 };
@@ -37,8 +38,29 @@ class RateEvaluator {
 
   /// Compute all rates and the stable time step for a state.
   void evaluate(const Particles& P, Rates& out);
-  /// Pressure, sound speeds and shear modulus of every particle.
-  void computeEos(const Particles& P, EosState& eos) const;
+  /// The rates of the particles with active[i] != 0 only (individual time steps); the others'
+  /// entries of `out` are left as they were. Only the `needed` particles' states enter the sums:
+  /// the active ones and every neighbour of theirs (updateNeighbours first, then
+  /// forEachNeighbour, gives them).
+  void evaluate(const Particles& P, Rates& out, const std::vector<uint8_t>& active,
+                const std::vector<uint8_t>& needed);
+  /// Rebuild the neighbour list if some particle has moved more than half the skin.
+  void updateNeighbours(const Particles& P) {
+    if (needsRebuild(P)) rebuild(P);
+  }
+  /// f(j) for every neighbour-list candidate j of particle i (real indices; a ghost stands for
+  /// its source), as of the last evaluation.
+  template <class F>
+  void forEachNeighbour(size_t i, F&& f) const {
+    const uint32_t r = row_of_[i];
+    const size_t n = row_of_.size();
+    for (uint32_t q = list_start_[r]; q < list_start_[r + 1]; ++q) {
+      const uint32_t s = packed_src_[list_[q]];
+      f(s < n ? size_t(s) : size_t(ghosts_[s - n].src));
+    }
+  }
+  /// Pressure, sound speeds and shear modulus of every particle (or of the `needed` ones).
+  void computeEos(const Particles& P, EosState& eos, const std::vector<uint8_t>* needed = nullptr) const;
   /// SPH mass of particle i for the pair sums (rz: per radian of the ring, divided by r).
   double sphMass(const Particles& P, size_t i) const;
 
@@ -74,23 +96,26 @@ class RateEvaluator {
   std::vector<uint32_t> packed_src_;   ///< packed (sorted) slot -> real index or n + ghost index
   std::vector<uint32_t> real_slots_;   ///< packed slots of the real particles, in sorted order
   std::vector<uint32_t> list_start_, list_;  ///< per real slot (sorted order): candidate slots
+  std::vector<uint32_t> row_of_;       ///< real index -> its row of list_start_
   std::vector<Vec3> x_ref_;            ///< positions at the last rebuild
   std::vector<int> neighbours_;
   long rebuilds_ = 0;
   bool needsRebuild(const Particles& P) const;
   void rebuild(const Particles& P);
   NeighbourData ghostData(const Ghost& g) const;
-  /// data_: what each particle contributes to its neighbours' sums.
-  void packNeighbourData(const Particles& P);
+  /// data_: what each (needed) particle contributes to its neighbours' sums.
+  void packNeighbourData(const Particles& P, const std::vector<uint8_t>* needed);
   /// The gather loop over every real particle's neighbours (RZ: the geometry).
   template <bool RZ>
-  void pairLoop(const Particles& P, Rates& out);
+  void pairLoop(const Particles& P, Rates& out, const std::vector<uint8_t>* active);
+  void evaluateSome(const Particles& P, Rates& out, const std::vector<uint8_t>* active,
+                    const std::vector<uint8_t>* needed);
   /// A particle's rates from its neighbour sums; returns its stable step.
   template <bool RZ>
   double finishParticle(const Particles& P, size_t i, const NeighbourData& a, const PairSums& s,
                         Rates& out) const;
   Mat3 strainRateGradient(const Particles& P, size_t i, const Mat3& Ap, const double M[6], double hoop) const;
-  double stableStep(const Particles& P, size_t i, double div, double mu_max, const Vec3& acc) const;
+  double stableStep(const Particles& P, size_t i, double div, double mu_max, double cs_max, const Vec3& acc) const;
 };
 
 }  // namespace crater

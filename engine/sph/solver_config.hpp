@@ -27,6 +27,8 @@ struct SolverConfig {
   bool correct_projectile = true;   ///< ... in the projectile's too (Scene::correct_projectile)
   double c_floor = 0.0;             ///< sound-speed floor for the time step (docs/model.md 3)
   double damping_rate = 0.0;        ///< velocity damping [1/s], only while settling
+  /// The step's signal speed includes the neighbours' (individual time steps).
+  bool neighbour_signal = false;
   std::vector<GhostRule> ghosts;
 
   int dim() const { return geometry == Geometry::RZ ? 2 : 3; }

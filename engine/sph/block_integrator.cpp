@@ -1,0 +1,220 @@
+#include "sph/block_integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sph/integrator.hpp"
+
+namespace crater {
+
+namespace {
+constexpr int64_t kTicks = int64_t(1) << (BlockIntegrator::kMaxBin + 1);  ///< ticks per cycle
+}  // namespace
+
+int64_t BlockIntegrator::stepFor(double dt, int64_t t, int64_t limit) const {
+  int64_t len = kTicks;
+  while (len > 2 && double(len) * tick_ > dt) len /= 2;  // the largest power of two within dt
+  len = std::min(len, limit);
+  const int64_t align = t == 0 ? kTicks : (t & -t);     // the largest power of two dividing t
+  return std::max<int64_t>(std::min(len, align), 2);
+}
+
+void BlockIntegrator::predictMotion(size_t i, int64_t t) {
+  // The midpoint scheme's stages (integrator.cpp): to the midpoint with the rates at the step
+  // start and the start velocity; beyond it with the midpoint rates and the midpoint velocity.
+  const Particles& S = start_;
+  if (S.fixed[i]) return;
+  const int64_t k = t - t0_[i], half = len_[i] / 2;
+  const double d = double(k) * tick_;
+  const bool early = k <= half;
+  const Vec3 v_pos = early ? S.v[i] : Vec3(S.v[i] + (double(half) * tick_) * r0_.dv[i]);
+  view_.x[i] = S.x[i] + d * v_pos;
+  view_.v[i] = S.v[i] + d * (early ? r0_ : r1_).dv[i];
+}
+
+void BlockIntegrator::predictState(size_t i, int64_t t, const std::vector<Material>& mats) {
+  const int64_t k = t - t0_[i];
+  const double d = double(k) * tick_;
+  const Rates& r = k <= len_[i] / 2 ? r0_ : r1_;
+  const Particles& S = start_;
+  Particles& V = view_;
+  V.rho[i] = S.rho[i] + d * r.drho[i];
+  V.u[i] = S.u[i] + d * r.du[i];
+  V.u_viscous[i] = S.u_viscous[i] + d * r.du_viscous[i];
+  V.u_deviatoric[i] = S.u_deviatoric[i] + d * r.du_deviatoric[i];
+  Mat3 St = S.S[i] + d * r.dS[i];
+  St = 0.5 * (St + St.transpose());
+  St -= (St.trace() / 3.0) * Mat3::Identity();
+  const Material& m = mats[V.material[i]];
+  radialReturn(St, m.yieldStrength(m.pressure(V.rho[i])));
+  V.S[i] = St;
+}
+
+bool BlockIntegrator::startSteps(int64_t t, const RateEvaluator& ev) {
+  const size_t n = start_.size();
+  // Each starting particle: its own stable step, at most 4 times its neighbours' (their steps
+  // before this time: the choice depends on no order).
+  std::vector<int64_t> len = len_;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) {
+    if (!at_start_[i]) continue;
+    int64_t limit = kTicks;
+    ev.forEachNeighbour(i, [&](size_t j) { limit = std::min(limit, 4 * len_[j]); });
+    len[i] = stepFor(eval_.dt[i], t, limit);
+  }
+  for (size_t i = 0; i < n; ++i)
+    if (at_start_[i]) {
+      start_.x[i] = view_.x[i];
+      t0_[i] = t;
+      len_[i] = len[i];
+      r0_.dv[i] = eval_.dv[i]; r0_.drho[i] = eval_.drho[i]; r0_.du[i] = eval_.du[i];
+      r0_.du_viscous[i] = eval_.du_viscous[i]; r0_.du_deviatoric[i] = eval_.du_deviatoric[i]; r0_.dS[i] = eval_.dS[i];
+    }
+  // Wake-up: a particle whose neighbour now steps more than 4 times faster cuts its step here
+  // (from the starters' side: only their neighbours can be woken; the mark is idempotent).
+  bool woke = false;
+  std::fill(active_.begin(), active_.end(), 0);
+  for (size_t i = 0; i < n; ++i) {
+    if (!at_start_[i]) continue;
+    ev.forEachNeighbour(i, [&](size_t j) {
+      if (!at_start_[j] && !at_mid_[j] && len_[j] > 4 * len_[i]) {
+        active_[j] = 1;
+        woke = true;
+      }
+    });
+  }
+  return woke;
+}
+
+void BlockIntegrator::markNeeded(const RateEvaluator& ev) {
+  const size_t n = active_.size();
+  needed_.assign(n, 0);
+  // Serial: a neighbour of several active particles is marked once, in any order.
+  for (size_t i = 0; i < n; ++i)
+    if (active_[i]) {
+      needed_[i] = 1;
+      ev.forEachNeighbour(i, [&](size_t j) { needed_[j] = 1; });
+    }
+}
+
+void BlockIntegrator::count(const std::vector<uint8_t>& which, size_t n) {
+  for (size_t i = 0; i < n; ++i) {
+    if (!which[i]) continue;
+    int bin = 0;
+    while (bin < kMaxBin && (kTicks >> bin) > len_[i]) ++bin;
+    ++steps_per_bin[size_t(bin)];
+    shortest_ = std::min(shortest_, double(len_[i]) * tick_);
+  }
+}
+
+double BlockIntegrator::cycle(Particles& P, RateEvaluator& ev, double dt_max) {
+  const size_t n = P.size();
+  const SolverConfig& cfg = ev.config();
+  const auto& mats = ev.materials();
+  steps_per_bin.resize(kMaxBin + 1, 0);
+  // ---- the cycle's start: everyone synchronised, every rate evaluated ----
+  ev.evaluate(P, r0_);
+  particle_evaluations += double(n);
+  double longest = 0.0;
+  for (size_t i = 0; i < n; ++i) longest = std::max(longest, r0_.dt[i]);
+  // The cycle: the shortest particle step times the largest power of two that stays within the
+  // longest (at most 2^kCycleBins): the shortest steps lose nothing to the power-of-two bins,
+  // and a nearly uniform state steps as the global scheme does, all in one bin.
+  int bins = 0;
+  while (bins < kCycleBins && r0_.dt_limit * double(int64_t(2) << bins) <= longest) ++bins;
+  const double L = std::min(dt_max, r0_.dt_limit * double(int64_t(1) << bins));
+  tick_ = L / double(kTicks);
+  start_ = P;
+  view_ = P;
+  r1_ = r0_;
+  t0_.assign(n, 0);
+  len_.assign(n, kTicks);
+  for (size_t i = 0; i < n; ++i) len_[i] = stepFor(r0_.dt[i], 0, kTicks);
+  // The neighbour limiter, to a fixed point (each pass from the previous one's steps).
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::vector<int64_t> next = len_;
+#pragma omp parallel for schedule(static) reduction(|| : changed)
+    for (size_t i = 0; i < n; ++i) {
+      ev.forEachNeighbour(i, [&](size_t j) { next[i] = std::min(next[i], 4 * len_[j]); });
+      if (next[i] != len_[i]) changed = true;
+    }
+    len_.swap(next);
+  }
+  shortest_ = L;
+  at_start_.assign(n, 1);
+  count(at_start_, n);
+  active_.assign(n, 0);
+  at_mid_.assign(n, 0);
+  std::vector<uint8_t> past_mid(n, 0);
+  // ---- the stages, in time order ----
+  for (;;) {
+    int64_t t = kTicks;
+    for (size_t i = 0; i < n; ++i) t = std::min(t, t0_[i] + (past_mid[i] ? len_[i] : len_[i] / 2));
+#pragma omp parallel for schedule(static)
+    for (size_t i = 0; i < n; ++i) {
+      at_mid_[i] = !past_mid[i] && t == t0_[i] + len_[i] / 2;
+      at_start_[i] = past_mid[i] && t == t0_[i] + len_[i];
+      active_[i] = at_mid_[i] || at_start_[i];
+      predictMotion(i, t);
+    }
+    Integrator::applyBoundaries(view_, cfg);
+    if (t == kTicks) {  // the cycle's end: every particle at the end of its step
+#pragma omp parallel for schedule(static)
+      for (size_t i = 0; i < n; ++i) predictState(i, t, mats);
+      break;
+    }
+    // Only the active particles and their neighbours need their state now (the others' views
+    // are brought up to date when they are needed).
+    ev.updateNeighbours(view_);
+    markNeeded(ev);
+#pragma omp parallel for schedule(static)
+    for (size_t i = 0; i < n; ++i)
+      if (needed_[i]) predictState(i, t, mats);
+    ev.evaluate(view_, eval_, active_, needed_);
+    double active = 0;
+    for (size_t i = 0; i < n; ++i) active += active_[i];
+    particle_evaluations += active;
+    for (size_t i = 0; i < n; ++i)
+      if (at_mid_[i]) {
+        r1_.dv[i] = eval_.dv[i]; r1_.drho[i] = eval_.drho[i]; r1_.du[i] = eval_.du[i];
+        r1_.du_viscous[i] = eval_.du_viscous[i]; r1_.du_deviatoric[i] = eval_.du_deviatoric[i];
+        r1_.dS[i] = eval_.dS[i];
+        past_mid[i] = 1;
+      }
+    for (size_t i = 0; i < n; ++i)
+      if (at_start_[i]) {
+        start_.v[i] = view_.v[i]; start_.rho[i] = view_.rho[i]; start_.u[i] = view_.u[i];
+        start_.u_viscous[i] = view_.u_viscous[i]; start_.u_deviatoric[i] = view_.u_deviatoric[i];
+        start_.S[i] = view_.S[i];
+        past_mid[i] = 0;
+      }
+    count(at_start_, n);
+    if (startSteps(t, ev)) {
+      // The woken particles start a step here, from their predicted state, with its rates.
+      markNeeded(ev);
+#pragma omp parallel for schedule(static)
+      for (size_t i = 0; i < n; ++i)
+        if (needed_[i] && !at_start_[i] && !at_mid_[i]) predictState(i, t, mats);
+      ev.evaluate(view_, eval_, active_, needed_);
+      for (size_t i = 0; i < n; ++i) particle_evaluations += active_[i];
+      std::swap(at_start_, active_);
+      for (size_t i = 0; i < n; ++i)
+        if (at_start_[i]) {
+          start_.v[i] = view_.v[i]; start_.rho[i] = view_.rho[i]; start_.u[i] = view_.u[i];
+          start_.u_viscous[i] = view_.u_viscous[i]; start_.u_deviatoric[i] = view_.u_deviatoric[i];
+          start_.S[i] = view_.S[i];
+          past_mid[i] = 0;
+        }
+      std::fill(at_mid_.begin(), at_mid_.end(), 0);
+      startSteps(t, ev);  // their steps (a second wake-up waits for their neighbours' next start)
+      count(at_start_, n);
+    }
+  }
+  P = view_;
+  // The corrector rates of every particle's last step: its diagnostics (probes, peaks).
+  r1_.dt_limit = L;
+  return L;
+}
+
+}  // namespace crater

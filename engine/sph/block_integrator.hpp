@@ -1,0 +1,74 @@
+#pragma once
+/// @file block_integrator.hpp
+/// @brief Individual time steps (numerics.time_steps = "individual"): each particle advances
+/// with its own step L / 2^k in a cycle of length L, by the same midpoint predictor-corrector
+/// as the global scheme (integrator.hpp), whose stages now happen at each particle's own times.
+///
+/// A cycle starts with every particle synchronised and its rates evaluated. Each particle takes
+/// the largest power-of-two step within its own stable step (Courant with |div v|, viscous,
+/// force: RateEvaluator), at most 4 times the smallest of its neighbours' (Saitoh & Makino
+/// 2009), aligned so that steps tile the cycle. Between its stages a particle's state is
+/// predicted to the current time from its last rates (first order, as the midpoint predictor
+/// itself), so that its neighbours' sums see it where it is; the equation of state, the stress
+/// rate and the yield return act on its own stages. A particle that starts a step 4 times
+/// shorter than a neighbour's wakes that neighbour: its step is cut at the current time (its
+/// predicted state becomes its state) and it starts a short one, so that a shock entering a
+/// quiet region meets particles that step as fast as it. At the end of a cycle every particle is
+/// synchronised again: the energy budget, the diagnostics and the checkpoints happen there.
+/// Deterministic: the stages, the bins and the wake-ups follow from the state alone, and every
+/// loop is a gather or a serial pass in particle order.
+#include <cstdint>
+#include <vector>
+
+#include "sph/rates.hpp"
+
+namespace crater {
+
+class BlockIntegrator {
+ public:
+  /// Bins 0 .. kMaxBin: the shortest step is L / 2^kMaxBin (steps shrink within a cycle).
+  static constexpr int kMaxBin = 20;
+  /// A cycle spans at most 2^kCycleBins of its start's shortest step.
+  static constexpr int kCycleBins = 8;
+
+  /// Advance P by one cycle of length at most dt_max; returns the cycle's length.
+  double cycle(Particles& P, RateEvaluator& ev, double dt_max);
+  /// Each particle's rates of its last corrector stage (for diagnostics).
+  const Rates& lastRates() const { return r1_; }
+  /// The shortest particle step of the last cycle [s].
+  double shortestStep() const { return shortest_; }
+
+  /// Particle steps taken per bin, over all cycles.
+  std::vector<long> steps_per_bin;
+  /// Rate evaluations, counted in particles (the work).
+  double particle_evaluations = 0.0;
+
+ private:
+  // State of the current cycle, per particle.
+  Particles start_;          ///< state at the start of its current step
+  Particles view_;           ///< every particle at the current time (the sums' input)
+  Rates r0_, r1_, eval_;     ///< rates at the step start, at the midpoint; the last evaluation
+  std::vector<int64_t> t0_;  ///< start of its step [ticks]
+  std::vector<int64_t> len_; ///< length of its step [ticks]
+  std::vector<uint8_t> active_, at_mid_, at_start_, needed_;
+  double tick_ = 0.0;        ///< L / 2^(kMaxBin + 1) [s]
+  double shortest_ = 0.0;
+
+  /// Particle i at tick t of its step (its midpoint or end state when t is one): its position
+  /// and velocity, and its density, energies and stress (with the yield return).
+  void predictMotion(size_t i, int64_t t);
+  void predictState(size_t i, int64_t t, const std::vector<Material>& mats);
+  /// needed_: the active particles and their neighbours.
+  void markNeeded(const RateEvaluator& ev);
+  /// The step (ticks) of a particle starting at tick t with stable step dt: a power of two,
+  /// at most `limit`, dividing t (aligned), within the cycle.
+  int64_t stepFor(double dt, int64_t t, int64_t limit) const;
+  /// The particles starting a step at tick t (at_start_): their rates are in eval_; choose their
+  /// steps and find the neighbours that step more than 4 times longer. True when some must wake
+  /// (marked in active_).
+  bool startSteps(int64_t t, const RateEvaluator& ev);
+  /// Count the steps the marked particles start (steps_per_bin, shortest_).
+  void count(const std::vector<uint8_t>& which, size_t n);
+};
+
+}  // namespace crater
