@@ -22,6 +22,9 @@ TEST(ExtremesCorners, EveryCornerIsStableOverItsFirstMilliseconds) {
     const bool fine = scene["resolution"]["h"].get<double>() < 0.005;
     scene["run"]["end_time"] = fine ? 0.0005 : 0.003;
     if (fine) scene["target"]["radius"] = 0.04;
+    // The collapse criterion below is the global step's (one step for all: a collapse shows as
+    // dt_min far below dt_max); individual steps span power-of-two bins by design.
+    scene["numerics"]["time_steps"] = "global";
     Simulation sim(parseScene(scene));
     sim.prepareTarget();
     sim.strike();

@@ -88,7 +88,9 @@ void expectQuickImpact(const std::string& scene) {
   EXPECT_TRUE(std::filesystem::exists(out / "profile.csv"));
 
   // crater_history.csv: a check every end_time / 100 (here without the automatic end), in time
-  // order; the last, at the end time, is the crater of result.json.
+  // order; the last, at the end time, is the crater of result.json. A check lands at the end of
+  // the step (with individual steps: the cycle) that reaches its time, so within one longest step.
+  const double longest_step = r["run"]["dt_max_s"].get<double>();
   std::ifstream hc(out / "crater_history.csv");
   std::getline(hc, line);
   EXPECT_EQ(line, "t_s,rim_radius_m,depth_m,rim_height_m,rim_found,target_kinetic_fraction");
@@ -99,7 +101,7 @@ void expectQuickImpact(const std::string& scene) {
     EXPECT_GE(v[5], 0.0);
     EXPECT_LT(v[5], 1.0);  // the target never holds more than the impact energy as motion
     if (!hist.empty()) {
-      EXPECT_NEAR(v[0] - hist.back()[0], 0.005 / 100, 0.2 * 0.005 / 100);
+      EXPECT_NEAR(v[0] - hist.back()[0], 0.005 / 100, std::max(0.2 * 0.005 / 100, longest_step));
     }
     hist.push_back(v);
   }

@@ -172,7 +172,9 @@ TEST(IndividualSteps, QuickScenesKeepTheGlobalCraterAndTheEnergyBudget) {
     auto j = testutil::smallImpactScene(0.06, 0.005, 0.005);
     j["geometry"] = g;
     if (std::string(g) == "3d") j["symmetry"] = {{"x", true}, {"y", true}};
-    Simulation global(parseScene(j)), ind(parseScene(individual(j)));
+    nlohmann::json jg = j;
+    jg["numerics"]["time_steps"] = "global";
+    Simulation global(parseScene(jg)), ind(parseScene(individual(j)));
     for (Simulation* s : {&global, &ind}) {
       s->prepareTarget();
       s->strike();

@@ -1,6 +1,9 @@
 /// @file main.cpp
 /// @brief The `crater` command: run one scene, plan one, or print granular sound speeds.
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 
 #include "cli/commands.hpp"
@@ -9,6 +12,15 @@
 using namespace crater;
 
 int main(int argc, char** argv) {
+  // OpenMP threads wait passively (sleep) at the end of a loop instead of spinning: on a shared
+  // machine spinning threads take the cores from the ones still working (docs/performance.md).
+  // libgomp reads the setting when it loads, so it is set and the program started again; a
+  // value the user gave is kept.
+  if (!std::getenv("OMP_WAIT_POLICY") && !std::getenv("CRATERLAB_NO_REEXEC")) {
+    setenv("OMP_WAIT_POLICY", "passive", 1);
+    setenv("CRATERLAB_NO_REEXEC", "1", 1);
+    execv("/proc/self/exe", argv);  // returns only if it failed: then go on spinning
+  }
   CLI::App app{"crater: elastic-plastic SPH impacts into sand"};
   app.require_subcommand(1);
   cli::RunOptions run;

@@ -9,6 +9,7 @@
 
 #include "io/vtk_writer.hpp"
 #include "run/progress.hpp"
+#include "scene/particle_count.hpp"
 #include "scene/setup.hpp"
 #include "util/config_reader.hpp"
 
@@ -33,8 +34,17 @@ Simulation::Simulation(Scene scene)
 
 // ---- the run, top-down ----
 
+int Simulation::threadsFor(int requested) const {
+  // No more threads than the particles keep busy: below about kParticlesPerThread per thread
+  // the threads wait for each other at every loop more than they work (a 114-ring run took 29 s
+  // on 2 threads beside another job, 0.1 s on one).
+  const int wanted = requested > 0 ? requested : omp_get_max_threads();
+  const double particles = countParticles(scene_).total;
+  return std::max(1, std::min(wanted, int(particles / kParticlesPerThread)));
+}
+
 RunResult Simulation::run(const RunOptions& o) {
-  if (o.threads > 0) omp_set_num_threads(o.threads);
+  omp_set_num_threads(threadsFor(o.threads));
   attempt_start_ = std::chrono::steady_clock::now();
   std::filesystem::create_directories(o.out_dir);
   const std::string ckpt = (std::filesystem::path(o.out_dir) / "checkpoint.bin").string();

@@ -36,6 +36,10 @@ class Simulation {
 
   /// The whole pipeline; writes the outputs and returns the result (result.json's content).
   RunResult run(const RunOptions& o);
+  /// The threads a run takes: `requested` (0: OpenMP's default), at most one per
+  /// kParticlesPerThread particles. Results do not depend on it.
+  int threadsFor(int requested) const;
+  static constexpr double kParticlesPerThread = 1000.0;
 
   // ---- the stages of run(), in order (tests call them one by one) ----
   /// Build the target in its lithostatic state and let it settle under gravity with damping

@@ -59,8 +59,7 @@ nlohmann::json Scene::resolved() const {
   // its study point id).
   j["numerics"] = {{"kernel_correction", kernel_correction && !correct_projectile ? nlohmann::json("target")
                                                                                  : nlohmann::json(kernel_correction)}};
-  // Only when chosen: the runs of the global scheme keep their canonical text (and ids).
-  if (individual_steps) j["numerics"]["time_steps"] = "individual";
+  j["numerics"]["time_steps"] = individual_steps ? "individual" : "global";
   nlohmann::json r = {{"end_time", run.end_time}, {"cfl", run.cfl}, {"energy_interval", run.energy_interval},
                       {"snapshots", run.snapshots}, {"auto_end", run.auto_end},
                       {"allow_small_target", run.allow_small_target},

@@ -90,9 +90,9 @@ struct Scene {
   /// (docs/validation.md, oblique impact).
   bool correct_projectile = true;
   bool correct_projectile_given = false;  ///< numerics.kernel_correction was given
-  /// numerics.time_steps: "global" (one step for all, the smallest stable one) or "individual"
-  /// (each particle its own power-of-two step: sph/block_integrator.hpp).
-  bool individual_steps = false;
+  /// numerics.time_steps: "individual" (the default: each particle its own power-of-two step,
+  /// sph/block_integrator.hpp) or "global" (one step for all, the smallest stable one).
+  bool individual_steps = true;
   RunSpec run;
   DiagnosticsSpec diagnostics;
   MaterialLibrary library = MaterialLibrary::builtin();

@@ -90,7 +90,7 @@ void readNumerics(ObjectReader& root, Scene& s) {
     s.correct_projectile = true;  // true means everywhere
     s.correct_projectile_given = true;
   }
-  s.individual_steps = n.choice("time_steps", "global", {"global", "individual"}) == "individual";
+  s.individual_steps = n.choice("time_steps", "individual", {"global", "individual"}) == "individual";
   n.finish();
 }
 
