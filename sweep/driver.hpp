@@ -16,7 +16,7 @@ struct RunOptions {
   std::string workdir;
   std::vector<std::string> overrides;
   std::string backend = "local";  ///< local | slurm
-  int jobs = 1;                   ///< local: points at a time
+  int jobs = 0;                   ///< local: points at a time (0: cores / threads, at most the points)
   int threads = 0;                ///< engine threads per point (0: cores / jobs)
   bool retry_failed = false;
   bool progress = true;           ///< progress line (only on a terminal)

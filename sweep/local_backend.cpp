@@ -94,12 +94,21 @@ pid_t launch(const DriverContext& c, const std::string& dir, int threads, int64_
   return pid;
 }
 
+/// Points at a time: as given, else one per core (or per --threads cores), at most the points.
+/// Independent points on their own cores beat one point on all of them: an engine's threads
+/// wait for each other at every loop, two engines never do (docs/performance.md, threads).
+int jobsFor(const RunOptions& o, size_t points) {
+  if (o.jobs > 0) return o.jobs;
+  const int per_point = o.threads > 0 ? o.threads : 1;
+  return std::max(1, std::min(usableCores() / per_point, int(std::max<size_t>(points, 1))));
+}
+
 /// The local run of a list of points: engines started --jobs at a time, each exit recorded.
 class LocalRunner {
  public:
   LocalRunner(const DriverContext& c, const std::vector<db::PointState>& todo, LocalStats& stats)
       : c_(c), stats_(stats), queue_(todo.begin(), todo.end()), total_(todo.size()),
-        jobs_(std::max(1, c.opt.jobs)),
+        jobs_(jobsFor(c.opt, todo.size())),
         threads_(c.opt.threads > 0 ? c.opt.threads : std::max(1, usableCores() / jobs_)),
         show_(c.opt.progress && isatty(2)) {}
 

@@ -12,12 +12,13 @@
 using namespace crater;
 
 int main(int argc, char** argv) {
-  // OpenMP threads wait passively (sleep) at the end of a loop instead of spinning: on a shared
-  // machine spinning threads take the cores from the ones still working (docs/performance.md).
-  // libgomp reads the setting when it loads, so it is set and the program started again; a
-  // value the user gave is kept.
-  if (!std::getenv("OMP_WAIT_POLICY") && !std::getenv("CRATERLAB_NO_REEXEC")) {
-    setenv("OMP_WAIT_POLICY", "passive", 1);
+  // OpenMP threads that wait at the end of a loop spin only briefly (1000 polls), then sleep: on a
+  // shared machine long-spinning threads take the cores from the ones still working, and fully
+  // passive ones pay a wake-up at every loop (docs/performance.md, threads). libgomp reads the
+  // setting when it loads, so it is set and the program started again; a setting the user gave
+  // (GOMP_SPINCOUNT or OMP_WAIT_POLICY) is kept.
+  if (!std::getenv("OMP_WAIT_POLICY") && !std::getenv("GOMP_SPINCOUNT") && !std::getenv("CRATERLAB_NO_REEXEC")) {
+    setenv("GOMP_SPINCOUNT", "1000", 1);
     setenv("CRATERLAB_NO_REEXEC", "1", 1);
     execv("/proc/self/exe", argv);  // returns only if it failed: then go on spinning
   }

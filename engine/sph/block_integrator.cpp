@@ -107,12 +107,9 @@ void BlockIntegrator::count(const std::vector<uint8_t>& which, size_t n) {
   }
 }
 
-double BlockIntegrator::cycle(Particles& P, RateEvaluator& ev, double dt_max) {
+double BlockIntegrator::beginCycle(Particles& P, RateEvaluator& ev, double dt_max) {
   const size_t n = P.size();
-  const SolverConfig& cfg = ev.config();
-  const auto& mats = ev.materials();
   steps_per_bin.resize(kMaxBin + 1, 0);
-  // ---- the cycle's start: everyone synchronised, every rate evaluated ----
   ev.evaluate(P, r0_);
   particle_evaluations += double(n);
   double longest = 0.0;
@@ -130,7 +127,19 @@ double BlockIntegrator::cycle(Particles& P, RateEvaluator& ev, double dt_max) {
   t0_.assign(n, 0);
   len_.assign(n, kTicks);
   for (size_t i = 0; i < n; ++i) len_[i] = stepFor(r0_.dt[i], 0, kTicks);
-  // The neighbour limiter, to a fixed point (each pass from the previous one's steps).
+  limitByNeighbours(ev);
+  shortest_ = L;
+  at_start_.assign(n, 1);
+  count(at_start_, n);
+  active_.assign(n, 0);
+  at_mid_.assign(n, 0);
+  past_mid_.assign(n, 0);
+  return L;
+}
+
+void BlockIntegrator::limitByNeighbours(const RateEvaluator& ev) {
+  // To a fixed point, each pass from the previous one's steps.
+  const size_t n = len_.size();
   for (bool changed = true; changed;) {
     changed = false;
     std::vector<int64_t> next = len_;
@@ -141,24 +150,67 @@ double BlockIntegrator::cycle(Particles& P, RateEvaluator& ev, double dt_max) {
     }
     len_.swap(next);
   }
-  shortest_ = L;
-  at_start_.assign(n, 1);
+}
+
+int64_t BlockIntegrator::nextStage() {
+  const size_t n = len_.size();
+  int64_t t = kTicks;
+  for (size_t i = 0; i < n; ++i) t = std::min(t, t0_[i] + (past_mid_[i] ? len_[i] : len_[i] / 2));
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) {
+    at_mid_[i] = !past_mid_[i] && t == t0_[i] + len_[i] / 2;
+    at_start_[i] = past_mid_[i] && t == t0_[i] + len_[i];
+    active_[i] = at_mid_[i] || at_start_[i];
+    predictMotion(i, t);
+  }
+  return t;
+}
+
+void BlockIntegrator::acceptStarts() {
+  for (size_t i = 0; i < at_start_.size(); ++i)
+    if (at_start_[i]) {
+      start_.v[i] = view_.v[i]; start_.rho[i] = view_.rho[i]; start_.u[i] = view_.u[i];
+      start_.u_viscous[i] = view_.u_viscous[i]; start_.u_deviatoric[i] = view_.u_deviatoric[i];
+      start_.S[i] = view_.S[i];
+      past_mid_[i] = 0;
+    }
+}
+
+void BlockIntegrator::acceptMidpoints() {
+  for (size_t i = 0; i < at_mid_.size(); ++i)
+    if (at_mid_[i]) {
+      r1_.dv[i] = eval_.dv[i]; r1_.drho[i] = eval_.drho[i]; r1_.du[i] = eval_.du[i];
+      r1_.du_viscous[i] = eval_.du_viscous[i]; r1_.du_deviatoric[i] = eval_.du_deviatoric[i];
+      r1_.dS[i] = eval_.dS[i];
+      past_mid_[i] = 1;
+    }
+}
+
+void BlockIntegrator::wakeUp(int64_t t, RateEvaluator& ev, const std::vector<Material>& mats) {
+  // The woken particles start a step here, from their predicted state, with its rates.
+  const size_t n = len_.size();
+  markNeeded(ev);
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i)
+    if (needed_[i] && !at_start_[i] && !at_mid_[i]) predictState(i, t, mats);
+  ev.evaluate(view_, eval_, active_, needed_);
+  for (size_t i = 0; i < n; ++i) particle_evaluations += active_[i];
+  std::swap(at_start_, active_);
+  acceptStarts();
+  std::fill(at_mid_.begin(), at_mid_.end(), 0);
+  startSteps(t, ev);  // their steps (a second wake-up waits for their neighbours' next start)
   count(at_start_, n);
-  active_.assign(n, 0);
-  at_mid_.assign(n, 0);
-  std::vector<uint8_t> past_mid(n, 0);
+}
+
+double BlockIntegrator::cycle(Particles& P, RateEvaluator& ev, double dt_max) {
+  const size_t n = P.size();
+  const auto& mats = ev.materials();
+  // ---- the cycle's start: everyone synchronised, every rate evaluated ----
+  const double L = beginCycle(P, ev, dt_max);
   // ---- the stages, in time order ----
   for (;;) {
-    int64_t t = kTicks;
-    for (size_t i = 0; i < n; ++i) t = std::min(t, t0_[i] + (past_mid[i] ? len_[i] : len_[i] / 2));
-#pragma omp parallel for schedule(static)
-    for (size_t i = 0; i < n; ++i) {
-      at_mid_[i] = !past_mid[i] && t == t0_[i] + len_[i] / 2;
-      at_start_[i] = past_mid[i] && t == t0_[i] + len_[i];
-      active_[i] = at_mid_[i] || at_start_[i];
-      predictMotion(i, t);
-    }
-    Integrator::applyBoundaries(view_, cfg);
+    const int64_t t = nextStage();
+    Integrator::applyBoundaries(view_, ev.config());
     if (t == kTicks) {  // the cycle's end: every particle at the end of its step
 #pragma omp parallel for schedule(static)
       for (size_t i = 0; i < n; ++i) predictState(i, t, mats);
@@ -175,41 +227,10 @@ double BlockIntegrator::cycle(Particles& P, RateEvaluator& ev, double dt_max) {
     double active = 0;
     for (size_t i = 0; i < n; ++i) active += active_[i];
     particle_evaluations += active;
-    for (size_t i = 0; i < n; ++i)
-      if (at_mid_[i]) {
-        r1_.dv[i] = eval_.dv[i]; r1_.drho[i] = eval_.drho[i]; r1_.du[i] = eval_.du[i];
-        r1_.du_viscous[i] = eval_.du_viscous[i]; r1_.du_deviatoric[i] = eval_.du_deviatoric[i];
-        r1_.dS[i] = eval_.dS[i];
-        past_mid[i] = 1;
-      }
-    for (size_t i = 0; i < n; ++i)
-      if (at_start_[i]) {
-        start_.v[i] = view_.v[i]; start_.rho[i] = view_.rho[i]; start_.u[i] = view_.u[i];
-        start_.u_viscous[i] = view_.u_viscous[i]; start_.u_deviatoric[i] = view_.u_deviatoric[i];
-        start_.S[i] = view_.S[i];
-        past_mid[i] = 0;
-      }
+    acceptMidpoints();
+    acceptStarts();
     count(at_start_, n);
-    if (startSteps(t, ev)) {
-      // The woken particles start a step here, from their predicted state, with its rates.
-      markNeeded(ev);
-#pragma omp parallel for schedule(static)
-      for (size_t i = 0; i < n; ++i)
-        if (needed_[i] && !at_start_[i] && !at_mid_[i]) predictState(i, t, mats);
-      ev.evaluate(view_, eval_, active_, needed_);
-      for (size_t i = 0; i < n; ++i) particle_evaluations += active_[i];
-      std::swap(at_start_, active_);
-      for (size_t i = 0; i < n; ++i)
-        if (at_start_[i]) {
-          start_.v[i] = view_.v[i]; start_.rho[i] = view_.rho[i]; start_.u[i] = view_.u[i];
-          start_.u_viscous[i] = view_.u_viscous[i]; start_.u_deviatoric[i] = view_.u_deviatoric[i];
-          start_.S[i] = view_.S[i];
-          past_mid[i] = 0;
-        }
-      std::fill(at_mid_.begin(), at_mid_.end(), 0);
-      startSteps(t, ev);  // their steps (a second wake-up waits for their neighbours' next start)
-      count(at_start_, n);
-    }
+    if (startSteps(t, ev)) wakeUp(t, ev, mats);
   }
   P = view_;
   // The corrector rates of every particle's last step: its diagnostics (probes, peaks).

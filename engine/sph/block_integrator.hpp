@@ -51,6 +51,7 @@ class BlockIntegrator {
   std::vector<int64_t> t0_;  ///< start of its step [ticks]
   std::vector<int64_t> len_; ///< length of its step [ticks]
   std::vector<uint8_t> active_, at_mid_, at_start_, needed_;
+  std::vector<uint8_t> past_mid_;  ///< its midpoint stage is done
   double tick_ = 0.0;        ///< L / 2^(kMaxBin + 1) [s]
   double shortest_ = 0.0;
 
@@ -69,6 +70,18 @@ class BlockIntegrator {
   bool startSteps(int64_t t, const RateEvaluator& ev);
   /// Count the steps the marked particles start (steps_per_bin, shortest_).
   void count(const std::vector<uint8_t>& which, size_t n);
+  /// The cycle's start: every rate at the synchronised state, the cycle length L (returned) and
+  /// each particle's step from its own limit and its neighbours'.
+  double beginCycle(Particles& P, RateEvaluator& ev, double dt_max);
+  /// No particle's step more than 4x its neighbours' (Saitoh and Makino 2009).
+  void limitByNeighbours(const RateEvaluator& ev);
+  /// The next stage time (ticks): marks who is at a midpoint or a step start, predicts motion.
+  int64_t nextStage();
+  /// The particles at a midpoint keep its rates; those at a step start begin the next step.
+  void acceptMidpoints();
+  void acceptStarts();
+  /// Particles woken by a neighbour's shorter step start one here.
+  void wakeUp(int64_t t, RateEvaluator& ev, const std::vector<Material>& mats);
 };
 
 }  // namespace crater

@@ -21,7 +21,7 @@ void setupRun(CLI::App& app, RunArgs& a) {
   auto* c = app.add_subcommand("run", "run the study's points that are not done (resumable)");
   addStudyArgs(c, a);
   RunOptions& r = a.run;
-  c->add_option("--jobs", r.jobs, "points run at the same time (local backend)")->check(CLI::Range(1, 1024));
+  c->add_option("--jobs", r.jobs, "points run at the same time (local backend; default: cores / threads, one thread each, at most the points to run)")->check(CLI::Range(1, 1024));
   c->add_option("--threads", r.threads, "engine threads per point (default: cores / jobs)")->check(CLI::Range(0, 1024));
   c->add_option("--backend", r.backend, "local or slurm")->check(CLI::IsMember({"local", "slurm"}));
   c->add_option("--partition", r.partition, "SLURM partition");
