@@ -269,6 +269,92 @@ double StudySpec::pointCount() const {
   return n;
 }
 
+namespace {
+
+/// Where a block's points come from, for messages: "blocks[i]", "grid", "zip" or "base".
+std::string blockWhere(const StudySpec& s, size_t bi) {
+  return s.file + ": " + (s.source.contains("blocks") ? "blocks[" + std::to_string(bi) + "]"
+                          : s.source.contains("grid") ? "grid"
+                          : s.source.contains("zip")  ? "zip"
+                                                      : "base");
+}
+
+/// The scene of a block's grid index gi (mixed-radix over the axes, last axis fastest) and zip
+/// row zi, with the study's overrides; its axis values go into coords.
+json blockScene(const StudySpec& s, const Block& b, size_t gi, size_t zi, const std::string& where, json& coords) {
+  json scene = s.base;
+  coords = json::object();
+  for (auto it = b.set.begin(); it != b.set.end(); ++it) setFieldByPath(scene, it.key(), it.value(), where);
+  size_t rem = gi;
+  for (size_t k = b.grid.size(); k-- > 0;) {
+    const Axis& a = b.grid[k];
+    const json& v = a.values[rem % a.values.size()];
+    rem /= a.values.size();
+    setFieldByPath(scene, a.field, v, where + " " + a.field);
+    coords[a.field] = v;
+  }
+  for (const Axis& a : b.zip) {
+    setFieldByPath(scene, a.field, a.values[zi], where + " " + a.field);
+    coords[a.field] = a.values[zi];
+  }
+  for (const auto& o : s.overrides) applyOverride(scene, o);
+  return scene;
+}
+
+/// The replicate members of one point (member 0 is the point itself: same scene, same id),
+/// appended to out unless already there (shared by two blocks, or collapsed by --set).
+void addMembers(const StudySpec& s, size_t bi, const json& scene, const json& coords, const std::string& where,
+                std::vector<StudyPoint>& out, std::map<std::string, size_t>& index) {
+  const Block& b = s.blocks[bi];
+  std::string at;
+  for (auto it = coords.begin(); it != coords.end(); ++it)
+    at += (at.empty() ? " at " : ", ") + it.key() + " = " + it.value().dump();
+  auto parsed = [&](const json& sc) {
+    try {
+      return parseScene(sc).resolved();
+    } catch (const SceneError& e) {
+      throw SceneError(where + at + ": " + e.what());
+    }
+  };
+  const json resolved = parsed(scene);
+  const Replicates& rep = b.has_replicates ? b.replicates : s.replicates;
+  const std::string rep_where = s.file + ": " + (b.has_replicates ? "blocks[" + std::to_string(bi) + "]." : "") + "replicates";
+  json base_value;
+  if (rep.count > 1) {
+    base_value = valueAt(resolved, rep.field);
+    if (!base_value.is_number())
+      throw SceneError(rep_where + ".field: " + rep.field + " is not a number in the scene" + at +
+                       " (replicates perturb a numeric field, e.g. projectile.speed)");
+  }
+  std::set<std::string> member_ids;
+  const std::string first_id = pointId(resolved);
+  for (int k = 0; k < rep.count; ++k) {
+    StudyPoint p;
+    if (k == 0) {
+      p.scene = resolved;
+    } else {
+      json member = scene;
+      setFieldByPath(member, rep.field, json(base_value.get<double>() + double(k) * rep.step), rep_where);
+      p.scene = parsed(member);
+    }
+    p.id = k == 0 ? first_id : pointId(p.scene);
+    p.coords = coords;
+    if (rep.count > 1) {
+      p.coords["replicate"] = k;
+      p.coords["replicate_of"] = first_id;  // the ensemble it belongs to (its member 0)
+    }
+    if (!member_ids.insert(p.id).second)
+      throw SceneError(rep_where + ".step: " + json(rep.step).dump() + " does not change " + rep.field + " = " +
+                       base_value.dump() + at + " (below its precision; give a larger step)");
+    p.block = int(bi);
+    if (index.count(p.id)) continue;
+    index[p.id] = out.size();
+    out.push_back(std::move(p));
+  }
+}
+
+}  // namespace
+
 std::vector<StudyPoint> expandStudy(const StudySpec& s) {
   // Counted before anything is expanded: a grid that multiplies to millions of points is a
   // mistake far more often than a plan, and each point is a validated scene in memory.
@@ -283,77 +369,16 @@ std::vector<StudyPoint> expandStudy(const StudySpec& s) {
   std::map<std::string, size_t> index;
   for (size_t bi = 0; bi < s.blocks.size(); ++bi) {
     const Block& b = s.blocks[bi];
-    const std::string where = s.file + ": " + (s.source.contains("blocks") ? "blocks[" + std::to_string(bi) + "]"
-                                                            : s.source.contains("grid") ? "grid" : s.source.contains("zip") ? "zip" : "base");
-    // Grid: mixed-radix counter over the axes (last axis fastest); zip: one row per index.
+    const std::string where = blockWhere(s, bi);
     size_t grid_n = 1;
     for (const auto& a : b.grid) grid_n *= a.values.size();
     const size_t zip_n = b.zip.empty() ? 1 : b.zip[0].values.size();
-    for (size_t gi = 0; gi < grid_n; ++gi) {
+    for (size_t gi = 0; gi < grid_n; ++gi)
       for (size_t zi = 0; zi < zip_n; ++zi) {
-        json scene = s.base;
-        json coords = json::object();
-        for (auto it = b.set.begin(); it != b.set.end(); ++it) setFieldByPath(scene, it.key(), it.value(), where);
-        size_t rem = gi;
-        for (size_t k = b.grid.size(); k-- > 0;) {
-          const Axis& a = b.grid[k];
-          const json& v = a.values[rem % a.values.size()];
-          rem /= a.values.size();
-          setFieldByPath(scene, a.field, v, where + " " + a.field);
-          coords[a.field] = v;
-        }
-        for (const Axis& a : b.zip) {
-          setFieldByPath(scene, a.field, a.values[zi], where + " " + a.field);
-          coords[a.field] = a.values[zi];
-        }
-        for (const auto& o : s.overrides) applyOverride(scene, o);
-        std::string at;
-        for (auto it = coords.begin(); it != coords.end(); ++it)
-          at += (at.empty() ? " at " : ", ") + it.key() + " = " + it.value().dump();
-        auto parsed = [&](const json& sc) {
-          try {
-            return parseScene(sc).resolved();
-          } catch (const SceneError& e) {
-            throw SceneError(where + at + ": " + e.what());
-          }
-        };
-        const json resolved = parsed(scene);
-        const Replicates& rep = b.has_replicates ? b.replicates : s.replicates;
-        const std::string rep_where = s.file + ": " + (b.has_replicates ? "blocks[" + std::to_string(bi) + "]." : "") + "replicates";
-        json base_value;
-        if (rep.count > 1) {
-          base_value = valueAt(resolved, rep.field);
-          if (!base_value.is_number())
-            throw SceneError(rep_where + ".field: " + rep.field + " is not a number in the scene" + at +
-                             " (replicates perturb a numeric field, e.g. projectile.speed)");
-        }
-        std::set<std::string> member_ids;
-        const std::string first_id = pointId(resolved);
-        for (int k = 0; k < rep.count; ++k) {
-          StudyPoint p;
-          if (k == 0) {
-            p.scene = resolved;  // member 0 is the point itself: same scene, same id
-          } else {
-            json member = scene;
-            setFieldByPath(member, rep.field, json(base_value.get<double>() + double(k) * rep.step), rep_where);
-            p.scene = parsed(member);
-          }
-          p.id = k == 0 ? first_id : pointId(p.scene);
-          p.coords = coords;
-          if (rep.count > 1) {
-            p.coords["replicate"] = k;
-            p.coords["replicate_of"] = first_id;  // the ensemble it belongs to (its member 0)
-          }
-          if (!member_ids.insert(p.id).second)
-            throw SceneError(rep_where + ".step: " + json(rep.step).dump() + " does not change " + rep.field + " = " +
-                             base_value.dump() + at + " (below its precision; give a larger step)");
-          p.block = int(bi);
-          if (index.count(p.id)) continue;  // shared by two blocks (or collapsed by --set): runs once
-          index[p.id] = out.size();
-          out.push_back(std::move(p));
-        }
+        json coords;
+        const json scene = blockScene(s, b, gi, zi, where, coords);
+        addMembers(s, bi, scene, coords, where, out, index);
       }
-    }
   }
   return out;
 }
