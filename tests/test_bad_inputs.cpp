@@ -70,7 +70,7 @@ double seconds(const std::chrono::steady_clock::time_point& t0) {
 
 TEST(BadInputs, TooManyParticlesAreRefusedBeforeAnythingIsBuilt) {
   const fs::path d = scratchDir("bad_size");
-  for (const std::string& args : {"quick_quartz_rz.json --set resolution.h=1e-5", "quick_quartz_3d.json --set resolution.h=1e-4"}) {
+  for (const std::string args : {"quick_quartz_rz.json --set resolution.h=1e-5", "quick_quartz_3d.json --set resolution.h=1e-4"}) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto r = craterCli("run " + kScenes + args + " --out " + (d / "out").string());
     EXPECT_LT(seconds(t0), 5.0) << args;

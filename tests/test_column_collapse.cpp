@@ -37,8 +37,12 @@ TEST(ColumnCollapse, TheFloorReachesItsRadiusAndOnlyTheFloor) {
   for (size_t i = 0; i < P.size(); ++i) {
     if (P.fixed[i]) floor_edge = std::max(floor_edge, P.x[i].x());
     else column_edge = std::max(column_edge, P.x[i].x());
-    if (P.x[i].x() > 0.03) EXPECT_TRUE(P.fixed[i]) << "a moving particle outside the column at r = " << P.x[i].x();
-    if (P.fixed[i]) EXPECT_LT(P.x[i].z(), -0.03) << "a floor particle above the floor";
+    if (P.x[i].x() > 0.03) {
+      EXPECT_TRUE(P.fixed[i]) << "a moving particle outside the column at r = " << P.x[i].x();
+    }
+    if (P.fixed[i]) {
+      EXPECT_LT(P.x[i].z(), -0.03) << "a floor particle above the floor";
+    }
   }
   EXPECT_NEAR(floor_edge, 0.1175, 1e-9);   // the last ring (k + 1/2) h within 12 cm
   EXPECT_NEAR(column_edge, 0.0275, 1e-9);  // within 3 cm

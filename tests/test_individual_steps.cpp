@@ -191,3 +191,29 @@ TEST(IndividualSteps, QuickScenesKeepTheGlobalCraterAndTheEnergyBudget) {
     EXPECT_LT(ind.steps(), global.steps() / 5);
   }
 }
+
+// The peaks (core pressure, pressure envelope, accelerations) see each particle at the end of
+// each of its own steps, not only where a cycle ends: the contact's peak lasts a few
+// microseconds, about one cycle. Sampled at the cycles' ends alone, the 100 m/s reference
+// scene's core read 31 MPa at 7.3 us against the global scheme's 68.6 MPa at 3.7 us.
+TEST(IndividualSteps, TheCorePeakIsTheGlobalSchemes) {
+  auto j = testutil::smallImpactScene(0.04, 0.0025, 4e-5);
+  j["geometry"] = "rz";
+  j["run"]["settle_time"] = 0.0005;
+  nlohmann::json jg = j;
+  jg["numerics"]["time_steps"] = "global";
+  Simulation global(parseScene(jg)), ind(parseScene(individual(j)));
+  for (Simulation* s : {&global, &ind}) {
+    s->prepareTarget();
+    s->strike();
+    s->runUntil(4e-5, false);
+  }
+  const CorePressureResult a = global.diagnostics().finish(global.crater()).core;
+  const CorePressureResult b = ind.diagnostics().finish(ind.crater()).core;
+  std::printf("core peak: global %.2f MPa at %.2f us (%ld steps), individual %.2f MPa at %.2f us (%ld cycles)\n",
+              a.peak / 1e6, a.t_peak * 1e6, global.steps(), b.peak / 1e6, b.t_peak * 1e6, ind.steps());
+  ASSERT_TRUE(a.resolved && b.resolved);
+  EXPECT_NEAR(b.peak, a.peak, 0.05 * a.peak);
+  EXPECT_NEAR(b.t_peak, a.t_peak, 1e-6);
+  EXPECT_LT(ind.steps(), global.steps() / 3);  // several particle steps per cycle: the case in point
+}

@@ -13,6 +13,7 @@
 #include <map>
 #include <memory>
 
+#include "sph/block_integrator.hpp"
 #include "sph/integrator.hpp"
 #include "materials/planar_impact.hpp"
 #include "test_support.hpp"
@@ -42,7 +43,8 @@ class PlanarRun {
   static constexpr double kH = 0.001;
   static constexpr int kNxy = 6, kSandLayers = 150, kSlabLayers = 60;  // 15 cm of sand, a 6 cm slab
 
-  PlanarRun(const Material& sand, double speed, double support) : sand_(sand), pc_(testutil::polycarbonate()) {
+  PlanarRun(const Material& sand, double speed, double support, bool individual)
+      : sand_(sand), pc_(testutil::polycarbonate()), individual_(individual) {
     const double L = kNxy * kH;
     testutil::addBlock(P_, kNxy, kNxy, kSandLayers, kH, Vec3(-0.5 * L, -0.5 * L, -kSandLayers * kH),
                        sand_.granular.rho0(), Vec3::Zero(), 0);
@@ -58,7 +60,8 @@ class PlanarRun {
   const Material& projectileMaterial() const { return pc_; }
 
   void runTo(double t_end) {
-    while (t_ < t_end * (1 - 1e-12)) t_ += integ_.step(P_, *ev_, t_end - t_);
+    while (t_ < t_end * (1 - 1e-12))
+      t_ += individual_ ? blocks_.cycle(P_, *ev_, t_end - t_) : integ_.step(P_, *ev_, t_end - t_);
   }
 
   /// The front, and with `behind` the states behind the two shocks.
@@ -89,7 +92,9 @@ class PlanarRun {
   Material sand_, pc_;
   Particles P_;
   std::unique_ptr<RateEvaluator> ev_;
+  bool individual_;
   Integrator integ_;
+  BlockIntegrator blocks_;
   double t_ = 0.0;
 
   std::map<int, Layer> layers(Body b) const {
@@ -115,9 +120,9 @@ struct Comparison {
 };
 
 /// Run the planar impact and compare it with the solution for kernel moment `kappa`.
-Comparison strike(const char* name, const Material& sand, double support, double kappa) {
+Comparison strike(const char* name, const Material& sand, double support, double kappa, bool individual = false) {
   const double speed = 100.0, t1 = 25e-6, t2 = 50e-6;
-  PlanarRun run(sand, speed, support);
+  PlanarRun run(sand, speed, support, individual);
   const PlanarImpactSolution sol = planarImpact(run.projectileMaterial(), sand, speed, kappa);
   EXPECT_TRUE(sol.single_shock_exact);  // the slab stays elastic at 100 m/s
   run.runTo(t1);
@@ -131,9 +136,9 @@ Comparison strike(const char* name, const Material& sand, double support, double
   c.slab_velocity = -b.slab_vz / s.particle_velocity;
   c.stress = (b.p - b.szz) / s.stress;
   c.pressure = b.p / s.pressure;
-  std::printf("%s, support %gh, kappa %.3f: shock speed %.1f m/s (%.4f of %.1f), particle velocity %.2f m/s (%.4f), "
+  std::printf("%s%s, support %gh, kappa %.3f: shock speed %.1f m/s (%.4f of %.1f), particle velocity %.2f m/s (%.4f), "
               "slab %.4f, longitudinal stress %.2f MPa (%.4f of %.2f), pressure %.2f MPa (%.4f)\n",
-              name, support, kappa, c.shock_speed * s.shock_speed, c.shock_speed, s.shock_speed, -b.vz,
+              name, individual ? " (individual steps)" : "", support, kappa, c.shock_speed * s.shock_speed, c.shock_speed, s.shock_speed, -b.vz,
               c.particle_velocity, c.slab_velocity, (b.p - b.szz) / 1e6, c.stress, s.stress / 1e6, b.p / 1e6,
               c.pressure);
   return c;
@@ -181,4 +186,9 @@ TEST(PlanarImpact, DefaultCutoffSlowsTheShockAsItsKernelMomentPredicts) {
     const PlanarImpactSolution cut = planarImpact(testutil::polycarbonate(), sand, 100.0, kKappa2h);
     EXPECT_LT(cut.target.shock_speed, 0.87 * exact.target.shock_speed);  // the 2h shock is 14-15% slow
   }
+}
+
+// Individual time steps (block_integrator.hpp) give the exact shock too.
+TEST(PlanarImpact, IndividualStepsGiveTheExactShock) {
+  expectMatch(strike("quartz", testutil::quartz(), 3.0, 1.0, true), 0.025);
 }

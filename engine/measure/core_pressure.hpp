@@ -2,6 +2,9 @@
 /// @file core_pressure.hpp
 /// @brief The isobaric core: the peak pressure within l <= r_p of the impact point (docs/model.md
 /// 6), fitted across a velocity series by the report.
+#include <cstdint>
+#include <vector>
+
 #include "measure/strike_state.hpp"
 #include "materials/material.hpp"
 
@@ -18,9 +21,11 @@ class CorePressure {
  public:
   explicit CorePressure(double r_p = 0.005) : r_p_(r_p) {}
   void start() { *this = CorePressure(r_p_); }
-  void afterStep(double t, const Particles& P, const std::vector<Material>& mats) {
+  /// Particles' states at time t; `only` (when given) marks the particles to look at.
+  void afterStep(double t, const Particles& P, const std::vector<Material>& mats,
+                 const std::vector<uint8_t>* only = nullptr) {
     for (size_t i = 0; i < P.size(); ++i) {
-      if (!movingTarget(P, i) || P.x[i].squaredNorm() > r_p_ * r_p_) continue;
+      if ((only && !(*only)[i]) || !movingTarget(P, i) || P.x[i].squaredNorm() > r_p_ * r_p_) continue;
       seen_ = 1;
       const double p = mats[P.material[i]].pressure(P.rho[i]);
       if (p > peak_) {

@@ -42,6 +42,14 @@ void ImpactDiagnostics::afterStep(double t, const Particles& P, const Rates& r, 
   attenuation_.afterStep(t, P, ev.materials(), strike_);
 }
 
+void ImpactDiagnostics::afterParticleSteps(double t, const Particles& P, const Rates& r, const RateEvaluator& ev,
+                                           const std::vector<uint8_t>& finished) {
+  if (!enabled_) return;
+  peak_acceleration_.afterStep(P, r, &finished);
+  core_.afterStep(t, P, ev.materials(), &finished);
+  attenuation_.updatePeaks(P, ev.materials(), strike_, &finished);
+}
+
 DiagnosticsResult ImpactDiagnostics::finish(const CraterMetrics& crater) const {
   DiagnosticsResult d;
   d.P0 = P0_;

@@ -4,12 +4,12 @@
 
 namespace crater {
 
-void PeakAcceleration::afterStep(const Particles& P, const Rates& r) {
+void PeakAcceleration::afterStep(const Particles& P, const Rates& r, const std::vector<uint8_t>* only) {
   const size_t n = std::min(P.size(), peak_az_.size());
   // Per-particle maxima: independent, so the same in any thread order.
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) {
-    if (!movingTarget(P, i)) continue;
+    if ((only && !(*only)[i]) || !movingTarget(P, i)) continue;
     const double az = r.dv[i].z();
     if (std::abs(az) > std::abs(peak_az_[i])) peak_az_[i] = az;
   }

@@ -60,13 +60,10 @@ void ShockAttenuation::start(size_t n) {
 
 void ShockAttenuation::afterStep(double t, const Particles& P, const std::vector<Material>& mats,
                                  const StrikeState& strike) {
+  updatePeaks(P, mats, strike);
+  if (arrived_) return;
   const size_t n = std::min(P.size(), peak_dp_.size());
   auto pressure = [&](size_t i) { return mats[P.material[i]].pressure(P.rho[i]); };
-  // One equation-of-state call per particle (below run-to-run noise: docs/performance.md).
-#pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < n; ++i)
-    if (movingTarget(P, i)) peak_dp_[i] = std::max(peak_dp_[i], pressure(i) - strike.p0[i]);
-  if (arrived_) return;
   // Shock arrival: the first time a moving particle within 2h of the container has a pressure
   // change larger than P_0. Then the snapshot of every target particle's pressure against l.
   for (size_t i = 0; i < n && !arrived_; ++i) {
@@ -81,6 +78,16 @@ void ShockAttenuation::afterStep(double t, const Particles& P, const std::vector
     att_l_.push_back(P.x[i].norm() / r_p_);
     att_p_.push_back(pressure(i) / P0_);
   }
+}
+
+void ShockAttenuation::updatePeaks(const Particles& P, const std::vector<Material>& mats, const StrikeState& strike,
+                                   const std::vector<uint8_t>* only) {
+  const size_t n = std::min(P.size(), peak_dp_.size());
+  // One equation-of-state call per particle (below run-to-run noise: docs/performance.md).
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i)
+    if ((!only || (*only)[i]) && movingTarget(P, i))
+      peak_dp_[i] = std::max(peak_dp_[i], mats[P.material[i]].pressure(P.rho[i]) - strike.p0[i]);
 }
 
 AttenuationResult ShockAttenuation::attenuation() const {

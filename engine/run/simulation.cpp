@@ -135,6 +135,13 @@ void Simulation::strike() {
 
 double Simulation::step(double dt_max) {
   const bool individual = scene_.individual_steps;
+  if (individual) {
+    // The peaks see each particle at its own steps' ends, as global steps do (diagnostics.hpp).
+    const double t0 = t_;
+    block_.on_step_ends = [this, t0](double dt, const Particles& P, const Rates& r, const std::vector<uint8_t>& finished) {
+      diag_.afterParticleSteps(t0 + dt, P, r, ev_, finished);
+    };
+  }
   const double dt = individual ? block_.cycle(P_, ev_, dt_max) : integ_.step(P_, ev_, dt_max);
   t_ += dt;
   ++steps_;

@@ -228,6 +228,7 @@ double BlockIntegrator::cycle(Particles& P, RateEvaluator& ev, double dt_max) {
     for (size_t i = 0; i < n; ++i) active += active_[i];
     particle_evaluations += active;
     acceptMidpoints();
+    if (on_step_ends) on_step_ends(double(t) * tick_, view_, r1_, at_start_);
     acceptStarts();
     count(at_start_, n);
     if (startSteps(t, ev)) wakeUp(t, ev, mats);

@@ -18,6 +18,7 @@
 /// Deterministic: the stages, the bins and the wake-ups follow from the state alone, and every
 /// loop is a gather or a serial pass in particle order.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "sph/rates.hpp"
@@ -37,6 +38,12 @@ class BlockIntegrator {
   const Rates& lastRates() const { return r1_; }
   /// The shortest particle step of the last cycle [s].
   double shortestStep() const { return shortest_; }
+
+  /// Called at each stage inside a cycle with the particles that end one of their steps there
+  /// (`finished`), at `dt` after the cycle's start: their state (in `P`, the current view) and
+  /// their step's corrector rates. The cycle's end, where all are synchronised, is not included.
+  std::function<void(double dt, const Particles& P, const Rates& r, const std::vector<uint8_t>& finished)>
+      on_step_ends;
 
   /// Particle steps taken per bin, over all cycles.
   std::vector<long> steps_per_bin;
