@@ -197,6 +197,9 @@ TEST(ReportScaling, FitsTheApparentRadiusToo) {
     p.scene["projectile"] = {{"material", "polycarbonate"}, {"radius", 0.005}, {"speed", speeds[k]}};
     p.result.projectile.mass_kg = 9.4e-4;
     p.result.projectile.modelled_fraction = 1.0;
+    p.result.diagnostics.peak_acceleration.fitted = k != 3;  // one run without a seismic fit
+    p.result.diagnostics.peak_acceleration.fit.exponent = -3.0 - 0.1 * k;
+    p.result.diagnostics.peak_acceleration.fit.log10_coefficient = 3.0 + k;  // 1e3, 1e4, 1e5 m/s^2
     if (k < 3) {
       p.result.crater.apparent_found = true;
       p.result.crater.apparent_radius = 0.03 * std::pow(speeds[k] / 100.0, 0.4);
@@ -210,4 +213,9 @@ TEST(ReportScaling, FitsTheApparentRadiusToo) {
   EXPECT_EQ(t.rows[0][col("a_apparent")].substr(0, 6), "-0.200") << t.rows[0][col("a_apparent")];
   EXPECT_NE(t.rows[0][col("a_apparent")].find("(3)"), std::string::npos) << t.rows[0][col("a_apparent")];
   EXPECT_NE(t.rows[0][col("a")].substr(0, 6), "-0.200");  // the rims do not follow that law
+  // The seismic decay per material: mean +- se of the fitted runs' k, geometric mean at the rim.
+  EXPECT_EQ(t.rows[0][col("k_seismic")].substr(0, 6), "-3.100") << t.rows[0][col("k_seismic")];
+  EXPECT_NE(t.rows[0][col("k_seismic")].find("0.058"), std::string::npos) << t.rows[0][col("k_seismic")];
+  EXPECT_NE(t.rows[0][col("k_seismic")].find("(3)"), std::string::npos);
+  EXPECT_EQ(t.rows[0][col("a_z_rim_m_s2")], "1e+04");
 }

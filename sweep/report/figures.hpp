@@ -28,6 +28,9 @@ int drawFigure(const nlohmann::json& data, const std::string& out);
 struct MaterialSeries {
   std::vector<double> pi2, piR, pi4, v, core, cs0;
   std::vector<double> piR_app;  ///< pi_R of the apparent radius; NaN where absent
+  /// The run's seismic decay, peak |a_z| 0.5 cm deep = C (distance / R_rim)^k: k and C (the
+  /// peak at the rim) [m/s^2]; NaN where not fitted.
+  std::vector<double> seismic_k, seismic_rim;
   std::vector<bool> target_ok;  ///< target radius >= 1.5 R_rim: the wall did not shrink it
   double experiment_a = NAN;    ///< the material's laboratory exponent (from the results)
 };

@@ -43,19 +43,21 @@ double speedOf(const PointData& p) {
 Table runsTable(const std::vector<PointData>& pts, const std::string&) {
   Table t;
   t.header = {"run", "geometry", "material", "v_imp_m_s", "R_rim_cm", "d_c_cm", "R_app_cm", "V_app_cm3", "alpha",
-              "B", "alpha_peak", "core_P_over_P0", "particles", "wall_s"};
+              "B", "alpha_peak", "core_P_over_P0", "k_seismic", "a_z_rim_m_s2", "particles", "wall_s"};
   for (const auto& p : pts) {
     const RunResult& r = p.result;
     const CraterMetrics& c = r.crater;
     const DiagnosticsResult& d = r.diagnostics;
     const double core = d.core.resolved ? d.core.peak / d.P0 : NAN;
+    const PeakAccelerationResult& pk = d.peak_acceleration;
     t.rows.push_back({p.id.substr(0, 8), geometryOf(p), materialOf(p), fmt(speedOf(p)), fmt(100 * c.rim_radius, "%.3f"),
                       fmt(100 * c.depth, "%.3f"), c.apparent_found ? fmt(100 * c.apparent_radius, "%.3f") : "",
                       c.apparent_found ? fmt(1e6 * c.apparent_volume, "%.2f") : "",
                       d.attenuation.fit.fitted ? fmt(d.attenuation.fit.alpha, "%.3f") : "",
                       d.attenuation.fit.fitted ? fmt(d.attenuation.fit.B, "%.3f") : "",
                       d.peak_pressure.fit.fitted ? fmt(d.peak_pressure.fit.alpha, "%.3f") : "", fmt(core, "%.4g"),
-                      r.run.particles ? fmt(double(r.run.particles), "%.0f") : "", fmt(r.run.wall_s, "%.1f")});
+                      pk.fitted ? pm(pk.fit.exponent, pk.fit.se_exponent) : "",
+                      pk.fitted ? fmt(pk.fit.coefficient(), "%.3g") : "", r.run.particles ? fmt(double(r.run.particles), "%.0f") : "", fmt(r.run.wall_s, "%.1f")});
   }
   return t;
 }

@@ -25,6 +25,9 @@ std::map<std::string, MaterialSeries> piSeries(const std::vector<PointData>& pts
     const DiagnosticsResult& d = p.result.diagnostics;
     m.core.push_back(d.core.resolved ? d.core.peak / d.P0 : NAN);
     m.cs0.push_back(d.cs0);
+    const PeakAccelerationResult& pk = d.peak_acceleration;
+    m.seismic_k.push_back(pk.fitted ? pk.fit.exponent : NAN);
+    m.seismic_rim.push_back(pk.fitted ? pk.fit.coefficient() : NAN);
     const auto& tr = p.scene["target"].contains("radius") ? p.scene["target"]["radius"] : nlohmann::json();
     m.target_ok.push_back(!tr.is_number() || tr.get<double>() >= 1.5 * c.rim_radius);
     m.experiment_a = s.experiment_a;
@@ -70,12 +73,29 @@ std::string apparentA(const MaterialSeries& s) {
   return pm(fa.exponent, fa.se_exponent) + " (" + std::to_string(p2a.size()) + ")";
 }
 
+/// The seismic decay per material: the mean +- standard error of the runs' exponents k, and the
+/// geometric mean of their peaks at the rim (docs/model.md 6), over the fitted runs.
+void seismicFit(const MaterialSeries& s, std::string& k, std::string& at_rim) {
+  double sk = 0, sk2 = 0, slog = 0;
+  int n = 0;
+  for (size_t i = 0; i < s.seismic_k.size(); ++i)
+    if (std::isfinite(s.seismic_k[i]) && s.seismic_rim[i] > 0) {
+      sk += s.seismic_k[i]; sk2 += s.seismic_k[i] * s.seismic_k[i]; slog += std::log10(s.seismic_rim[i]);
+      ++n;
+    }
+  if (n == 0) return;
+  const double mean = sk / n;
+  const double se = n > 1 ? std::sqrt(std::max(0.0, (sk2 - n * mean * mean) / (n - 1)) / n) : NAN;
+  k = (n > 1 ? pm(mean, se) : fmt(mean, "%.3f")) + " (" + std::to_string(n) + ")";
+  at_rim = fmt(std::pow(10.0, slog / n), "%.3g");
+}
+
 }  // namespace
 
 Table scalingTable(const std::vector<PointData>& pts, const std::string&) {
   Table t;
   t.header = {"material", "points", "a", "a_experiment", "mu", "b", "mu/(3(2+mu))", "C0", "C0_at_a_experiment",
-              "A_core", "beta_core", "a_apparent"};
+              "A_core", "beta_core", "a_apparent", "k_seismic", "a_z_rim_m_s2"};
   for (const auto& [mat, s] : piSeries(pts)) {
     if (distinctSpeeds(s.v) < 2) {
       t.rows.push_back({mat, std::to_string(s.v.size()), "(needs 2+ speeds)", fmt(s.experiment_a, "%.2f")});
@@ -86,10 +106,12 @@ Table scalingTable(const std::vector<PointData>& pts, const std::string&) {
     const auto f = analysis::fitPiScaling(s.pi2, s.piR, pi4);
     std::string A, beta;
     coreFit(s, A, beta);
+    std::string k, at_rim;
+    seismicFit(s, k, at_rim);
     t.rows.push_back({mat, std::to_string(f.n), pm(f.a, f.se_a), fmt(s.experiment_a, "%.2f"), pm(f.mu, f.se_mu),
                       pm(f.b, f.se_b, "%.4f"), fmt(f.mu / (3 * (2 + f.mu)), "%.4f"),
                       fmt(f.C0, "%.4g") + " (±" + fmt(f.se_log10_C0, "%.2f") + " dex)", plannedC0(s, pi4), A, beta,
-                      apparentA(s)});
+                      apparentA(s), k, at_rim});
   }
   return t;
 }
