@@ -113,6 +113,10 @@ std::string geometryOf(const PointData& p) {
 
 std::string materialOf(const PointData& p) { return p.scene["target"]["material"].get<std::string>(); }
 
+double speedOf(const PointData& p) {
+  return p.scene["projectile"].is_null() ? NAN : p.scene["projectile"]["speed"].get<double>();
+}
+
 std::string runLabel(const PointData& p) {
   return materialOf(p) + " " + fmt(p.scene["projectile"]["speed"].get<double>()) + " m/s, " + geometryOf(p) +
          ", h " + fmt(100 * p.scene["resolution"]["h"].get<double>()) + " cm";

@@ -62,6 +62,8 @@ double projectileMass(const PointData& p);
 /// "rz", "3d", or "3d/2" and "3d/4" for a half and a quarter through symmetry planes.
 std::string geometryOf(const PointData& p);
 std::string materialOf(const PointData& p);
+/// The projectile's speed [m/s]; NaN without a projectile.
+double speedOf(const PointData& p);
 /// Legend text of one run: material, speed, geometry and h.
 std::string runLabel(const PointData& p);
 /// printf-style text of a number, "" for NaN.

@@ -16,7 +16,10 @@ const std::vector<ReportTableKind>& reportTables() {
       {"collapse", "column collapse per point: aspect ratio H0/R0, runout (R_final - R0)/R0, H_final/R0, time to rest, "
                    "energy error", collapseTable},
       {"ensemble", "each point's replicate members pooled: mean, sd, se and range of R_rim, d_c, apparent crater",
-       ensembleTable}};
+       ensembleTable},
+      {"published", "the 8 published runs (docs/model.md 5) beside this study's runs of the same sand and speed "
+                    "(porosity 0.4, Poisson 0.25): R_rim, d_c, alpha and B with the difference per cell",
+       publishedTable}};
   return k;
 }
 
@@ -35,9 +38,6 @@ Table reportTable(const std::string& name, const std::vector<PointData>& pts, co
 }
 
 namespace {
-double speedOf(const PointData& p) {
-  return p.scene["projectile"].is_null() ? NAN : p.scene["projectile"]["speed"].get<double>();
-}
 }  // namespace
 
 Table runsTable(const std::vector<PointData>& pts, const std::string&) {

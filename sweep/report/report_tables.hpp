@@ -27,5 +27,6 @@ Table convergenceTable(const std::vector<PointData>& pts, const std::string& axi
 Table porosityPoissonTable(const std::vector<PointData>& pts, const std::string& axis);
 Table collapseTable(const std::vector<PointData>& pts, const std::string& axis);
 Table ensembleTable(const std::vector<PointData>& pts, const std::string& axis);
+Table publishedTable(const std::vector<PointData>& pts, const std::string& axis);  // published_table.cpp
 
 }  // namespace crater::sweep
