@@ -23,6 +23,19 @@ nlohmann::json individual(nlohmann::json j) {
   j["numerics"]["time_steps"] = "individual";
   return j;
 }
+nlohmann::json globalSteps(nlohmann::json j) {
+  j["numerics"]["time_steps"] = "global";
+  return j;
+}
+
+/// Settle each, strike, and run to t.
+void strikeAndRun(std::initializer_list<Simulation*> sims, double t) {
+  for (Simulation* s : sims) {
+    s->prepareTarget();
+    s->strike();
+    s->runUntil(t, false);
+  }
+}
 
 Vec3 momentum(const Particles& P) {
   Vec3 m = Vec3::Zero();
@@ -172,14 +185,8 @@ TEST(IndividualSteps, QuickScenesKeepTheGlobalCraterAndTheEnergyBudget) {
     auto j = testutil::smallImpactScene(0.06, 0.005, 0.005);
     j["geometry"] = g;
     if (std::string(g) == "3d") j["symmetry"] = {{"x", true}, {"y", true}};
-    nlohmann::json jg = j;
-    jg["numerics"]["time_steps"] = "global";
-    Simulation global(parseScene(jg)), ind(parseScene(individual(j)));
-    for (Simulation* s : {&global, &ind}) {
-      s->prepareTarget();
-      s->strike();
-      s->runUntil(0.005, false);
-    }
+    Simulation global(parseScene(globalSteps(j))), ind(parseScene(individual(j)));
+    strikeAndRun({&global, &ind}, 0.005);
     const CraterMetrics a = global.crater(), b = ind.crater();
     std::printf("[%s] 5 ms: R_rim %.4f / %.4f cm, d_c %.4f / %.4f cm, energy error %.3g%% / %.3g%%, %ld / %ld steps\n",
                 g, 100 * a.rim_radius, 100 * b.rim_radius, 100 * a.depth, 100 * b.depth, 100 * global.energyError(),
@@ -200,14 +207,8 @@ TEST(IndividualSteps, TheCorePeakIsTheGlobalSchemes) {
   auto j = testutil::smallImpactScene(0.04, 0.0025, 4e-5);
   j["geometry"] = "rz";
   j["run"]["settle_time"] = 0.0005;
-  nlohmann::json jg = j;
-  jg["numerics"]["time_steps"] = "global";
-  Simulation global(parseScene(jg)), ind(parseScene(individual(j)));
-  for (Simulation* s : {&global, &ind}) {
-    s->prepareTarget();
-    s->strike();
-    s->runUntil(4e-5, false);
-  }
+  Simulation global(parseScene(globalSteps(j))), ind(parseScene(individual(j)));
+  strikeAndRun({&global, &ind}, 4e-5);
   const CorePressureResult a = global.diagnostics().finish(global.crater()).core;
   const CorePressureResult b = ind.diagnostics().finish(ind.crater()).core;
   std::printf("core peak: global %.2f MPa at %.2f us (%ld steps), individual %.2f MPa at %.2f us (%ld cycles)\n",

@@ -65,22 +65,100 @@ struct PairSums {
 
 namespace {
 
+/// The kernel's gradient for one pair: grad_i W = F (x_i - x_j), with the separation.
+struct PairGeometry {
+  double dx, dy, dz, r2, F, gx, gy, gz;
+};
+
+/// Continuity, the velocity gradient and the kernel-correction moments (docs/model.md 1): the
+/// neighbour's volume Vj and mass mB as the geometry weights them.
+inline void addGradients(const PairGeometry& g, double dvx, double dvy, double dvz, double Vj, double mB, PairSums& s) {
+  s.A[0][0] += Vj * dvx * g.gx; s.A[0][1] += Vj * dvx * g.gy; s.A[0][2] += Vj * dvx * g.gz;
+  s.A[1][0] += Vj * dvy * g.gx; s.A[1][1] += Vj * dvy * g.gy; s.A[1][2] += Vj * dvy * g.gz;
+  s.A[2][0] += Vj * dvz * g.gx; s.A[2][1] += Vj * dvz * g.gy; s.A[2][2] += Vj * dvz * g.gz;
+  s.B[0][0] += mB * dvx * g.gx; s.B[0][1] += mB * dvx * g.gy; s.B[0][2] += mB * dvx * g.gz;
+  s.B[1][0] += mB * dvy * g.gx; s.B[1][1] += mB * dvy * g.gy; s.B[1][2] += mB * dvy * g.gz;
+  s.B[2][0] += mB * dvz * g.gx; s.B[2][1] += mB * dvz * g.gy; s.B[2][2] += mB * dvz * g.gz;
+  const double VF = -Vj * g.F;  // gradW (x) (x_j - x_i) = -F dx (x) dx
+  s.M[0] += VF * g.dx * g.dx; s.M[1] += VF * g.dy * g.dy; s.M[2] += VF * g.dz * g.dz;
+  s.M[3] += VF * g.dx * g.dy; s.M[4] += VF * g.dx * g.dz; s.M[5] += VF * g.dy * g.dz;
+}
+
+/// Monaghan viscosity (docs/model.md 1), approaching pairs only: (v_i - v_j).(x_i - x_j) < 0.
+inline double viscosity(const NeighbourData& a, const NeighbourData& b, const PairConstants& k, const PairGeometry& g,
+                        double dvx, double dvy, double dvz, PairSums& s) {
+  const double vr = -(dvx * g.dx + dvy * g.dy + dvz * g.dz);
+  if (vr >= 0.0) return 0.0;
+  const double mu = k.h * vr / (g.r2 + 0.01 * k.h2);
+  s.mu_max = std::max(s.mu_max, -mu);
+  return (-k.alpha * mu * 0.5 * (a.c + b.c) + k.beta * mu * mu) / (0.5 * (a.rho + b.rho));
+}
+
+/// 3d momentum, m_j [sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi I] . grad_i W, and energy (its
+/// pressure and viscosity part). t: T_i + T_j (xx yy zz xy xz yz); vg: (v_j - v_i) . grad_i W.
+inline void addMomentum3d(const NeighbourData& a, const NeighbourData& b, const PairGeometry& g, const double t[6],
+                          double Pi, double vg, PairSums& s) {
+  const double mj = b.m;
+  s.ax += mj * ((t[0] - Pi) * g.gx + t[3] * g.gy + t[4] * g.gz);
+  s.ay += mj * (t[3] * g.gx + (t[1] - Pi) * g.gy + t[5] * g.gz);
+  s.az += mj * (t[4] * g.gx + t[5] * g.gy + (t[2] - Pi) * g.gz);
+  s.du -= 0.5 * mj * (a.pr + b.pr + Pi) * vg;
+  s.du_visc -= 0.5 * mj * Pi * vg;
+}
+
+/// r-z momentum and energy (Brookshaw; Garcia-Senz et al. 2009): with the mass per radian
+/// m_j r_j and the planar density eta = rho r, (1/eta) div(r sigma) = sum_j m_j r_j (T_i + T_j) .
+/// grad W, T = sigma / (rho^2 r). The (sigma_rr) / r and sigma_rz / r hoop terms are inside this
+/// sum; only -sigma_tt / (rho r) is left for the particle (finishParticle).
+///
+/// Viscosity. Pi is a pair pressure (Pi ~ q / rho^2) and, like p, isotropic: its hoop component
+/// q_tt = q_rr cancels the q_rr / r of div(r sigma), so in r it exerts only -grad q / rho, the
+/// planar sum m_j Pi d_r W (the area-weighted form of Petschek & Libersky 1993). In z it is the
+/// r-weighted m_j r_j Pi (1/r_i + 1/r_j) / 2 d_z W, whose pair forces between two rings are
+/// equal and opposite, so axial momentum is conserved to round-off (radial momentum is not a
+/// conserved quantity in r-z). Weighting the r part by r as well, as before, left a spurious
+/// inward force of order q / (2 rho r) on every compressed ring, largest next to the axis: it
+/// held the projectile back, and the rz crater at h = r_p was 32% smaller than the 3d quarter's
+/// (docs/validation.md). rj, wj = r_j / r_i: the neighbour's regularised radius and weight.
+inline void addMomentumRZ(const NeighbourData& a, const NeighbourData& b, const PairGeometry& g, const double t[6],
+                          double Pi, double vg, double inv_ri, double ri, double rj, double wj, PairSums& s) {
+  const double mj = b.m;
+  const double mr = mj * rj, Pz = 0.5 * Pi * (inv_ri + 1.0 / rj);
+  s.gr += mr * g.gx;  // sum_j m_j r_j d_r W: the discrete grad(eta) of the hoop balance
+  s.ax += mr * (t[0] * g.gx + t[3] * g.gy + t[4] * g.gz) - mj * Pi * g.gx;
+  s.ay += mr * (t[3] * g.gx + t[1] * g.gy + t[5] * g.gz);  // gy = 0 in r-z: the theta row is the hoop term
+  s.az += mr * (t[4] * g.gx + t[5] * g.gy + (t[2] - Pz) * g.gz);
+  // Pressure part: the pairwise counterpart of the momentum sum, m_j r_j (p_i / (rho_i^2 r_i) +
+  // p_j / (rho_j^2 r_j)) = m_j (w_j p_i / rho_i^2 + p_j / rho_j^2).
+  s.du -= 0.5 * mj * (wj * a.pr + b.pr) * vg;
+  // Viscous heating: half of minus the power of the pair's viscous forces above (planar in r,
+  // r-weighted in z) per unit ring mass of i, so that the semi-discrete budget closes. It
+  // includes the work of the viscous pressure on the hoop strain (the r_i v_r,i - r_j v_r,j),
+  // and reduces to the 3d m_j Pi (v_i - v_j) . grad W / 2 for r_i = r_j.
+  if (Pi != 0.0) {
+    const double q = 0.5 * mj * Pi * inv_ri * (g.gx * (ri * a.vx - rj * b.vx) + 0.5 * (ri + rj) * g.gz * (a.vz - b.vz));
+    s.du += q;
+    s.du_visc += q;
+  }
+}
+
 /// One neighbour b of particle a (inv_ri, ri: the regularised radius of a in rz), added to the
 /// sums: continuity and the velocity gradient, momentum and energy, Monaghan viscosity. RZ is
 /// the geometry, a compile-time policy: in 3d the ring weights are 1 and drop out exactly.
 template <bool RZ>
 inline void addPair(const NeighbourData& a, const NeighbourData& b, const PairConstants& k, double inv_ri, double ri,
                     PairSums& s) {
-  const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
-  const double r2 = dx * dx + dy * dy + dz * dz;
-  if (r2 >= k.rc2) return;
+  PairGeometry g;
+  g.dx = a.x - b.x; g.dy = a.y - b.y; g.dz = a.z - b.z;
+  g.r2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz;
+  if (g.r2 >= k.rc2) return;
   ++s.count;
   s.cs_max = std::max(s.cs_max, b.cs);
-  const double W = k.norm * std::exp(-r2 * k.inv_h2);
-  const double F = -2.0 * k.inv_h2 * W;          // grad_i W = F (x_i - x_j)
-  const double gx = F * dx, gy = F * dy, gz = F * dz;
+  const double W = k.norm * std::exp(-g.r2 * k.inv_h2);
+  g.F = -2.0 * k.inv_h2 * W;
+  g.gx = g.F * g.dx; g.gy = g.F * g.dy; g.gz = g.F * g.dz;
   const double dvx = b.vx - a.vx, dvy = b.vy - a.vy, dvz = b.vz - a.vz;
-  const double vg = dvx * gx + dvy * gy + dvz * gz;
+  const double vg = dvx * g.gx + dvy * g.gy + dvz * g.gz;
   // r-z: the velocity gradient that is the exact counterpart of the r-weighted momentum sum
   // below weights each neighbour by r_j / r_i, (1/eta_i) sum_j m_j r_j (...) with eta = rho r.
   // With the plain planar weights the strain rate near the axis (r_j / r_i up to 3 between the
@@ -88,69 +166,12 @@ inline void addPair(const NeighbourData& a, const NeighbourData& b, const PairCo
   // grew by e every ~20 h / V_p whatever the time step (measured on the P-wave column).
   const double rj = RZ ? std::max(std::abs(b.x), k.axis_r) : 1.0;  // r-z: regularised |r_j|
   const double wj = RZ ? rj * inv_ri : 1.0;
-  const double Vj = RZ ? b.V * wj : b.V;
-  s.A[0][0] += Vj * dvx * gx; s.A[0][1] += Vj * dvx * gy; s.A[0][2] += Vj * dvx * gz;
-  s.A[1][0] += Vj * dvy * gx; s.A[1][1] += Vj * dvy * gy; s.A[1][2] += Vj * dvy * gz;
-  s.A[2][0] += Vj * dvz * gx; s.A[2][1] += Vj * dvz * gy; s.A[2][2] += Vj * dvz * gz;
-  const double mB = RZ ? b.m * wj : b.m;
-  s.B[0][0] += mB * dvx * gx; s.B[0][1] += mB * dvx * gy; s.B[0][2] += mB * dvx * gz;
-  s.B[1][0] += mB * dvy * gx; s.B[1][1] += mB * dvy * gy; s.B[1][2] += mB * dvy * gz;
-  s.B[2][0] += mB * dvz * gx; s.B[2][1] += mB * dvz * gy; s.B[2][2] += mB * dvz * gz;
-  const double VF = -Vj * F;  // gradW (x) (x_j - x_i) = -F dx (x) dx
-  s.M[0] += VF * dx * dx; s.M[1] += VF * dy * dy; s.M[2] += VF * dz * dz;
-  s.M[3] += VF * dx * dy; s.M[4] += VF * dx * dz; s.M[5] += VF * dy * dz;
-  // Monaghan viscosity, approaching pairs only: (v_i - v_j).(x_i - x_j) < 0.
-  double Pi = 0.0;
-  const double vr = -(dvx * dx + dvy * dy + dvz * dz);
-  if (vr < 0.0) {
-    const double mu = k.h * vr / (r2 + 0.01 * k.h2);
-    Pi = (-k.alpha * mu * 0.5 * (a.c + b.c) + k.beta * mu * mu) / (0.5 * (a.rho + b.rho));
-    s.mu_max = std::max(s.mu_max, -mu);
-  }
-  // Momentum: m_j [sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi I] . grad_i W.
-  const double t0 = a.T[0] + b.T[0], t1 = a.T[1] + b.T[1], t2 = a.T[2] + b.T[2];
-  const double t3 = a.T[3] + b.T[3], t4 = a.T[4] + b.T[4], t5 = a.T[5] + b.T[5];
-  const double mj = b.m;
-  if constexpr (!RZ) {
-    s.ax += mj * ((t0 - Pi) * gx + t3 * gy + t4 * gz);
-    s.ay += mj * (t3 * gx + (t1 - Pi) * gy + t5 * gz);
-    s.az += mj * (t4 * gx + t5 * gy + (t2 - Pi) * gz);
-    // Energy, pressure and viscosity part.
-    s.du -= 0.5 * mj * (a.pr + b.pr + Pi) * vg;
-    s.du_visc -= 0.5 * mj * Pi * vg;
-  } else {
-    // r-z (Brookshaw; Garcia-Senz et al. 2009): with the mass per radian m_j r_j and the planar
-    // density eta = rho r, (1/eta) div(r sigma) = sum_j m_j r_j (T_i + T_j) . grad W,
-    // T = sigma / (rho^2 r). The (sigma_rr) / r and sigma_rz / r hoop terms are inside this sum;
-    // only -sigma_tt / (rho r) is left for the particle (finishParticle).
-    //
-    // Viscosity. Pi is a pair pressure (Pi ~ q / rho^2) and, like p, isotropic: its hoop
-    // component q_tt = q_rr cancels the q_rr / r of div(r sigma), so in r it exerts only
-    // -grad q / rho, the planar sum m_j Pi d_r W (the area-weighted form of Petschek & Libersky
-    // 1993). In z it is the r-weighted m_j r_j Pi (1/r_i + 1/r_j) / 2 d_z W, whose pair forces
-    // between two rings are equal and opposite, so axial momentum is conserved to round-off
-    // (radial momentum is not a conserved quantity in r-z). Weighting the r part by r as well,
-    // as before, left a spurious inward force of order q / (2 rho r) on every compressed ring,
-    // largest next to the axis: it held the projectile back, and the rz crater at h = r_p was
-    // 32% smaller than the 3d quarter's (docs/validation.md).
-    const double mr = mj * rj, Pz = 0.5 * Pi * (inv_ri + 1.0 / rj);
-    s.gr += mr * gx;  // sum_j m_j r_j d_r W: the discrete grad(eta) of the hoop balance
-    s.ax += mr * (t0 * gx + t3 * gy + t4 * gz) - mj * Pi * gx;
-    s.ay += mr * (t3 * gx + t1 * gy + t5 * gz);  // gy = 0 in r-z: the theta row is the hoop term
-    s.az += mr * (t4 * gx + t5 * gy + (t2 - Pz) * gz);
-    // Pressure part: the pairwise counterpart of the momentum sum, m_j r_j (p_i / (rho_i^2 r_i) +
-    // p_j / (rho_j^2 r_j)) = m_j (w_j p_i / rho_i^2 + p_j / rho_j^2).
-    s.du -= 0.5 * mj * (wj * a.pr + b.pr) * vg;
-    // Viscous heating: half of minus the power of the pair's viscous forces above (planar in r,
-    // r-weighted in z) per unit ring mass of i, so that the semi-discrete budget closes. It
-    // includes the work of the viscous pressure on the hoop strain (the r_i v_r,i - r_j v_r,j),
-    // and reduces to the 3d m_j Pi (v_i - v_j) . grad W / 2 for r_i = r_j.
-    if (Pi != 0.0) {
-      const double q = 0.5 * mj * Pi * inv_ri * (gx * (ri * a.vx - rj * b.vx) + 0.5 * (ri + rj) * gz * (a.vz - b.vz));
-      s.du += q;
-      s.du_visc += q;
-    }
-  }
+  addGradients(g, dvx, dvy, dvz, RZ ? b.V * wj : b.V, RZ ? b.m * wj : b.m, s);
+  const double Pi = viscosity(a, b, k, g, dvx, dvy, dvz, s);
+  const double t[6] = {a.T[0] + b.T[0], a.T[1] + b.T[1], a.T[2] + b.T[2],
+                       a.T[3] + b.T[3], a.T[4] + b.T[4], a.T[5] + b.T[5]};
+  if constexpr (RZ) addMomentumRZ(a, b, g, t, Pi, vg, inv_ri, ri, rj, wj, s);
+  else addMomentum3d(a, b, g, t, Pi, vg, s);
 }
 
 }  // namespace
