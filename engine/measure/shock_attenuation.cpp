@@ -84,7 +84,7 @@ void ShockAttenuation::updatePeaks(const Particles& P, const std::vector<Materia
                                    const std::vector<uint8_t>* only) {
   const size_t n = std::min(P.size(), peak_dp_.size());
   // One equation-of-state call per particle (below run-to-run noise: docs/performance.md).
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (!only)  // a marked subset is too little work to share
   for (size_t i = 0; i < n; ++i)
     if ((!only || (*only)[i]) && movingTarget(P, i))
       peak_dp_[i] = std::max(peak_dp_[i], mats[P.material[i]].pressure(P.rho[i]) - strike.p0[i]);
