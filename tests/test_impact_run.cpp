@@ -93,13 +93,15 @@ void expectQuickImpact(const std::string& scene) {
   const double longest_step = r["run"]["dt_max_s"].get<double>();
   std::ifstream hc(out / "crater_history.csv");
   std::getline(hc, line);
-  EXPECT_EQ(line, "t_s,rim_radius_m,depth_m,rim_height_m,rim_found,target_kinetic_fraction");
-  std::vector<std::array<double, 6>> hist;
+  EXPECT_EQ(line, "t_s,rim_radius_m,depth_m,rim_height_m,rim_found,target_kinetic_fraction,escaped_kinetic_fraction");
+  std::vector<std::array<double, 7>> hist;
   while (std::getline(hc, line)) {
-    std::array<double, 6> v{};
-    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5]), 6);
+    std::array<double, 7> v{};
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6]), 7);
     EXPECT_GE(v[5], 0.0);
     EXPECT_LT(v[5], 1.0);  // the target never holds more than the impact energy as motion
+    EXPECT_GE(v[6], 0.0);  // the escaped particles' share of it
+    EXPECT_LE(v[6], v[5]);
     if (!hist.empty()) {
       EXPECT_NEAR(v[0] - hist.back()[0], 0.005 / 100, std::max(0.2 * 0.005 / 100, longest_step));
     }

@@ -10,7 +10,8 @@
 namespace crater {
 
 namespace {
-constexpr char kMagic[8] = {'C', 'R', 'T', 'R', 'C', 'K', 'P', '1'};
+// Format 2: crater_history's samples carry the escaped particles' kinetic energy.
+constexpr char kMagic[8] = {'C', 'R', 'T', 'R', 'C', 'K', 'P', '2'};
 constexpr uint64_t kEndMarker = 0x454e44434b50ULL;
 }  // namespace
 

@@ -26,17 +26,22 @@ void CraterHistory::start(double interval, bool auto_end) {
   samples_.clear();
 }
 
-void CraterHistory::record(double t, const CraterMetrics& c, double kinetic_fraction, double h) {
+void CraterHistory::record(double t, const CraterMetrics& c, double kinetic_fraction, double escaped_kinetic_fraction,
+                           double h) {
   next_ += interval_;
   const double R = c.found ? c.rim_radius : 0.0, d = c.found ? c.depth : 0.0;
-  samples_.push_back({t, R, d, c.found ? c.rim_height : 0.0, c.found ? 1.0 : 0.0, kinetic_fraction});
+  samples_.push_back({t, R, d, c.found ? c.rim_height : 0.0, c.found ? 1.0 : 0.0, kinetic_fraction,
+                      escaped_kinetic_fraction});
   if (auto_end_) rule_.check(R, d, kinetic_fraction, 0.5 * h);
 }
 
 CsvTable CraterHistory::table() const {
   CsvTable t;
-  t.columns = {"t_s", "rim_radius_m", "depth_m", "rim_height_m", "rim_found", "target_kinetic_fraction"};
-  for (const auto& c : samples_) t.rows.push_back({c.t, c.rim_radius, c.depth, c.rim_height, c.rim_found, c.kinetic_fraction});
+  t.columns = {"t_s", "rim_radius_m", "depth_m", "rim_height_m", "rim_found", "target_kinetic_fraction",
+               "escaped_kinetic_fraction"};
+  for (const auto& c : samples_)
+    t.rows.push_back({c.t, c.rim_radius, c.depth, c.rim_height, c.rim_found, c.kinetic_fraction,
+                      c.escaped_kinetic_fraction});
   return t;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 /// @file crater_history.hpp
 /// @brief The crater as it forms (crater_history.csv): R_rim, d_c, rim height and the target's
-/// kinetic energy every end_time / 100, and the automatic end's rule on them (run.auto_end).
+/// kinetic energy (and the escaped particles' share of it) every end_time / 100, and the
+/// automatic end's rule on them (run.auto_end).
 #include <vector>
 
 #include "measure/crater_profile.hpp"
@@ -16,6 +17,9 @@ struct CraterSample {
   double rim_radius = 0.0, depth = 0.0, rim_height = 0.0;  ///< [m]; 0 while no rim is found
   double rim_found = 0.0;                                  ///< 1 or 0 (a double: no padding in checkpoints)
   double kinetic_fraction = 0.0;  ///< target kinetic energy / impact energy
+  /// The part of it in particles outside the container: ejecta that flew over the wall fall on
+  /// without a floor, so theirs grows as (g t)^2 however still the bed is.
+  double escaped_kinetic_fraction = 0.0;
 };
 
 /// The automatic end: the run stops once R_rim and d_c have each stayed within h/2 of their
@@ -42,7 +46,7 @@ class CraterHistory {
   void start(double interval, bool auto_end);
   bool due(double t) const { return t >= next_; }
   /// Record the check at time t (the crater's rim and depth are 0 where none was found).
-  void record(double t, const CraterMetrics& c, double kinetic_fraction, double h);
+  void record(double t, const CraterMetrics& c, double kinetic_fraction, double escaped_kinetic_fraction, double h);
   bool stopped() const { return rule_.stopped; }
   const AutoEndRule& rule() const { return rule_; }
   const std::vector<CraterSample>& samples() const { return samples_; }

@@ -194,9 +194,13 @@ void Simulation::recordEnergy(bool keep_cadence) {
 }
 
 void Simulation::craterCheck() {
-  double ke = 0.0;  // serial sum in particle order
+  double ke = 0.0, ke_escaped = 0.0;  // serial sums in particle order
   for (size_t i = 0; i < P_.size(); ++i)
-    if (P_.body[i] == kTarget && !P_.fixed[i]) ke += 0.5 * P_.mass[i] * P_.v[i].squaredNorm();
+    if (P_.body[i] == kTarget && !P_.fixed[i]) {
+      const double k = 0.5 * P_.mass[i] * P_.v[i].squaredNorm();
+      ke += k;
+      if (outsideContainer(scene_.target, P_.x[i])) ke_escaped += k;
+    }
   const double impact = energy_.impactEnergy();
   const double kinetic_fraction = impact > 0 ? ke / impact : 0.0;
   // The checks of an auto-end run measure with ev_, as they always have (so its results are
@@ -209,7 +213,7 @@ void Simulation::craterCheck() {
     RateEvaluator measure(cfg_, materials_);
     c = crater(measure, nullptr);
   }
-  history_.record(t_, c, kinetic_fraction, scene_.h);
+  history_.record(t_, c, kinetic_fraction, impact > 0 ? ke_escaped / impact : 0.0, scene_.h);
 }
 
 long Simulation::escapedParticles() const {
