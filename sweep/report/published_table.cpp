@@ -4,6 +4,7 @@
 // inputs: nothing in the engine reads them.
 #include <cmath>
 
+#include "report/ensemble.hpp"
 #include "report/report_tables.hpp"
 
 namespace crater::sweep {
@@ -26,14 +27,14 @@ constexpr PublishedRun kPublished[] = {
     {5, "quartz", 100, 4.7, 2.5, 2.48, 5.19},  {6, "quartz", 200, 6.1, 2.6, 2.53, 5.61},
     {7, "quartz", 300, 7.7, 2.8, 2.56, 5.89},  {8, "quartz", 1000, 10.8, 4.3, 2.57, 6.61}};
 
-/// Mean of the finite values.
-struct Mean {
-  double sum = 0;
-  int n = 0;
+/// The finite values, pooled; their mean (ensemble.hpp's spread).
+struct Pool {
+  std::vector<double> v;
   void add(double x) {
-    if (std::isfinite(x)) { sum += x; ++n; }
+    if (std::isfinite(x)) v.push_back(x);
   }
-  double value() const { return n ? sum / n : NAN; }
+  size_t n() const { return v.size(); }
+  double value() const { return spread(v).mean; }
 };
 
 std::string percent(double ours, double theirs) {
@@ -53,7 +54,7 @@ Table publishedTable(const std::vector<PointData>& pts, const std::string&) {
               "d_c_diff", "alpha_pub", "alpha", "alpha_peak", "B_pub", "B", "B_peak"};
   for (const PublishedRun& pub : kPublished) {
     // Replicates of one point, or several points of the same sand and speed, are pooled.
-    Mean R, d, a, B, ap, Bp;
+    Pool R, d, a, B, ap, Bp;
     for (const auto& p : pts) {
       if (p.scene["target"].is_null() || materialOf(p) != pub.sand || !isReferenceBed(p)) continue;
       if (!(std::abs(speedOf(p) - pub.v) <= 0.01 * pub.v)) continue;
@@ -66,8 +67,8 @@ Table publishedTable(const std::vector<PointData>& pts, const std::string&) {
       ap.add(dg.peak_pressure.fit.fitted ? dg.peak_pressure.fit.alpha : NAN);
       Bp.add(dg.peak_pressure.fit.fitted ? dg.peak_pressure.fit.B : NAN);
     }
-    if (R.n == 0 && d.n == 0 && a.n == 0) continue;
-    t.rows.push_back({std::to_string(pub.run), pub.sand, fmt(pub.v), std::to_string(std::max(R.n, a.n)),
+    if (R.n() == 0 && d.n() == 0 && a.n() == 0) continue;
+    t.rows.push_back({std::to_string(pub.run), pub.sand, fmt(pub.v), std::to_string(std::max(R.n(), a.n())),
                       fmt(pub.R_rim, "%.1f"), fmt(R.value(), "%.2f"), percent(R.value(), pub.R_rim),
                       fmt(pub.d_c, "%.1f"), fmt(d.value(), "%.2f"), percent(d.value(), pub.d_c),
                       fmt(pub.alpha, "%.2f"), fmt(a.value(), "%.2f"), fmt(ap.value(), "%.2f"), fmt(pub.B, "%.2f"),

@@ -76,18 +76,16 @@ std::string apparentA(const MaterialSeries& s) {
 /// The seismic decay per material: the mean +- standard error of the runs' exponents k, and the
 /// geometric mean of their peaks at the rim (docs/model.md 6), over the fitted runs.
 void seismicFit(const MaterialSeries& s, std::string& k, std::string& at_rim) {
-  double sk = 0, sk2 = 0, slog = 0;
-  int n = 0;
+  std::vector<double> ks, log_rim;
   for (size_t i = 0; i < s.seismic_k.size(); ++i)
     if (std::isfinite(s.seismic_k[i]) && s.seismic_rim[i] > 0) {
-      sk += s.seismic_k[i]; sk2 += s.seismic_k[i] * s.seismic_k[i]; slog += std::log10(s.seismic_rim[i]);
-      ++n;
+      ks.push_back(s.seismic_k[i]);
+      log_rim.push_back(std::log10(s.seismic_rim[i]));
     }
-  if (n == 0) return;
-  const double mean = sk / n;
-  const double se = n > 1 ? std::sqrt(std::max(0.0, (sk2 - n * mean * mean) / (n - 1)) / n) : NAN;
-  k = (n > 1 ? pm(mean, se) : fmt(mean, "%.3f")) + " (" + std::to_string(n) + ")";
-  at_rim = fmt(std::pow(10.0, slog / n), "%.3g");
+  if (ks.empty()) return;
+  const Spread sk = spread(ks);
+  k = (ks.size() > 1 ? pm(sk.mean, sk.se) : fmt(sk.mean, "%.3f")) + " (" + std::to_string(ks.size()) + ")";
+  at_rim = fmt(std::pow(10.0, spread(log_rim).mean), "%.3g");
 }
 
 }  // namespace
