@@ -1,8 +1,10 @@
 // Unit: Gaussian kernel normalisation and gradient (docs/model.md section 1), alone and in the SPH sums.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "sph/gaussian_exp.hpp"
 #include "sph/kernel.hpp"
 #include "test_support.hpp"
 
@@ -82,4 +84,23 @@ TEST(Kernel, LatticeSumsAndLinearVelocityField) {
   EXPECT_NEAR(kappa_continuum, 0.8438, 1e-4);
   EXPECT_NEAR(kappa / kappa_continuum, 1.0, 0.01);
   EXPECT_NEAR(mass / truncatedMass(2.0, 3), 1.0, 0.02);
+}
+
+TEST(Kernel, GaussianExpIsExactToRoundOffOverTheWholeRange) {
+  // gaussianExp (sph/gaussian_exp.hpp) replaces libm's exp in the kernel and the pair loop: its
+  // largest relative error against the exact exp (long double), over every argument a cut-off
+  // up to 5 h gives, and the lane version equal to the scalar one bit for bit.
+  const int n = 200000;
+  double worst = 0.0;
+  for (int i = 0; i <= n; ++i) {
+    const double x = kGaussianExpMinArg * i / n;
+    const long double exact = std::exp(static_cast<long double>(x));
+    worst = std::max(worst, double(std::fabs(gaussianExp(x) / exact - 1.0L)));
+    const Lanes v = {x, 0.5 * x, 0.25 * x, 0.0};
+    const Lanes e = gaussianExp(v);
+    for (int l = 0; l < kLanes; ++l) ASSERT_EQ(e[l], gaussianExp(v[l])) << x << " lane " << l;
+  }
+  EXPECT_LT(worst, kGaussianExpMaxRelError);
+  EXPECT_EQ(gaussianExp(0.0), 1.0);
+  EXPECT_GT(worst, 0.0);  // it is not exact: results differ from libm's exp at round-off
 }

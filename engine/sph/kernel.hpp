@@ -1,8 +1,11 @@
 #pragma once
 /// @file kernel.hpp
 /// @brief Gaussian SPH kernel, docs/model.md section 1: W(r,h) = (1/(h sqrt(pi)))^D exp(-r^2/h^2),
-/// grad_i W = -(2/h^2)(x_i - x_j) W, truncated (not renormalised) at support * h.
+/// grad_i W = -(2/h^2)(x_i - x_j) W, truncated (not renormalised) at support * h. The
+/// exponential is gaussianExp (gaussian_exp.hpp), the one the pair loop uses.
 #include <cmath>
+
+#include "sph/gaussian_exp.hpp"
 
 namespace crater {
 
@@ -24,7 +27,7 @@ struct GaussianKernel {
   double radius() const { return support * h * (1.0 + kTieTolerance); }
   double radius2() const { return radius() * radius(); }
   /// W at squared distance r2 (0 beyond the cut-off).
-  double value(double r2) const { return r2 < radius2() ? norm_ * std::exp(-r2 * inv_h2_) : 0.0; }
+  double value(double r2) const { return r2 < radius2() ? norm_ * gaussianExp(-r2 * inv_h2_) : 0.0; }
   /// The factor F with grad_i W = F (x_i - x_j): F = -(2/h^2) W.
   double gradFactor(double W) const { return -2.0 * inv_h2_ * W; }
   double norm() const { return norm_; }

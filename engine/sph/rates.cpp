@@ -1,5 +1,7 @@
 #include "sph/rates.hpp"
 
+#include "sph/pair_terms.hpp"
+
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -44,137 +46,38 @@ void RateEvaluator::computeEos(const Particles& P, EosState& eos, const std::vec
   }
 }
 
-namespace {
-
-/// Constants of one evaluation's pair loop.
-struct PairConstants {
-  double h, h2, rc2, norm, inv_h2, alpha, beta, axis_r;
-};
-
-}  // namespace
-
-/// The sums over one particle's neighbours (docs/model.md 1).
-struct PairSums {
-  double A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  ///< sum V_j (v_j - v_i) (x) gradW
-  double B[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  ///< sum m_j (v_j - v_i) (x) gradW
-  double M[6] = {0, 0, 0, 0, 0, 0};                   ///< sum V_j gradW (x) (x_j - x_i): xx yy zz xy xz yz
-  double ax = 0, ay = 0, az = 0, du = 0, du_visc = 0, mu_max = 0, gr = 0;
-  double cs_max = 0;  ///< the fastest signal speed among the neighbours
-  int count = 0;
-};
-
-namespace {
-
-/// The kernel's gradient for one pair: grad_i W = F (x_i - x_j), with the separation.
-struct PairGeometry {
-  double dx, dy, dz, r2, F, gx, gy, gz;
-};
-
-/// Continuity, the velocity gradient and the kernel-correction moments (docs/model.md 1): the
-/// neighbour's volume Vj and mass mB as the geometry weights them.
-inline void addGradients(const PairGeometry& g, double dvx, double dvy, double dvz, double Vj, double mB, PairSums& s) {
-  s.A[0][0] += Vj * dvx * g.gx; s.A[0][1] += Vj * dvx * g.gy; s.A[0][2] += Vj * dvx * g.gz;
-  s.A[1][0] += Vj * dvy * g.gx; s.A[1][1] += Vj * dvy * g.gy; s.A[1][2] += Vj * dvy * g.gz;
-  s.A[2][0] += Vj * dvz * g.gx; s.A[2][1] += Vj * dvz * g.gy; s.A[2][2] += Vj * dvz * g.gz;
-  s.B[0][0] += mB * dvx * g.gx; s.B[0][1] += mB * dvx * g.gy; s.B[0][2] += mB * dvx * g.gz;
-  s.B[1][0] += mB * dvy * g.gx; s.B[1][1] += mB * dvy * g.gy; s.B[1][2] += mB * dvy * g.gz;
-  s.B[2][0] += mB * dvz * g.gx; s.B[2][1] += mB * dvz * g.gy; s.B[2][2] += mB * dvz * g.gz;
-  const double VF = -Vj * g.F;  // gradW (x) (x_j - x_i) = -F dx (x) dx
-  s.M[0] += VF * g.dx * g.dx; s.M[1] += VF * g.dy * g.dy; s.M[2] += VF * g.dz * g.dz;
-  s.M[3] += VF * g.dx * g.dy; s.M[4] += VF * g.dx * g.dz; s.M[5] += VF * g.dy * g.dz;
+void NeighbourColumns::reserve(size_t n) {
+  if (n <= cap_) return;
+  cap_ = n + 64;
+  buf_.assign(kFields * cap_, 0.0);
+  const double** fields[kFields] = {&x, &y, &z, &vx, &vy, &vz, &m, &V, &rho, &c, &cs, &pr,
+                                    &T[0], &T[1], &T[2], &T[3], &T[4], &T[5]};
+  for (int f = 0; f < kFields; ++f) *fields[f] = column(f);
 }
 
-/// Monaghan viscosity (docs/model.md 1), approaching pairs only: (v_i - v_j).(x_i - x_j) < 0.
-inline double viscosity(const NeighbourData& a, const NeighbourData& b, const PairConstants& k, const PairGeometry& g,
-                        double dvx, double dvy, double dvz, PairSums& s) {
-  const double vr = -(dvx * g.dx + dvy * g.dy + dvz * g.dz);
-  if (vr >= 0.0) return 0.0;
-  const double mu = k.h * vr / (g.r2 + 0.01 * k.h2);
-  s.mu_max = std::max(s.mu_max, -mu);
-  return (-k.alpha * mu * 0.5 * (a.c + b.c) + k.beta * mu * mu) / (0.5 * (a.rho + b.rho));
-}
-
-/// 3d momentum, m_j [sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi I] . grad_i W, and energy (its
-/// pressure and viscosity part). t: T_i + T_j (xx yy zz xy xz yz); vg: (v_j - v_i) . grad_i W.
-inline void addMomentum3d(const NeighbourData& a, const NeighbourData& b, const PairGeometry& g, const double t[6],
-                          double Pi, double vg, PairSums& s) {
-  const double mj = b.m;
-  s.ax += mj * ((t[0] - Pi) * g.gx + t[3] * g.gy + t[4] * g.gz);
-  s.ay += mj * (t[3] * g.gx + (t[1] - Pi) * g.gy + t[5] * g.gz);
-  s.az += mj * (t[4] * g.gx + t[5] * g.gy + (t[2] - Pi) * g.gz);
-  s.du -= 0.5 * mj * (a.pr + b.pr + Pi) * vg;
-  s.du_visc -= 0.5 * mj * Pi * vg;
-}
-
-/// r-z momentum and energy (Brookshaw; Garcia-Senz et al. 2009): with the mass per radian
-/// m_j r_j and the planar density eta = rho r, (1/eta) div(r sigma) = sum_j m_j r_j (T_i + T_j) .
-/// grad W, T = sigma / (rho^2 r). The (sigma_rr) / r and sigma_rz / r hoop terms are inside this
-/// sum; only -sigma_tt / (rho r) is left for the particle (finishParticle).
-///
-/// Viscosity. Pi is a pair pressure (Pi ~ q / rho^2) and, like p, isotropic: its hoop component
-/// q_tt = q_rr cancels the q_rr / r of div(r sigma), so in r it exerts only -grad q / rho, the
-/// planar sum m_j Pi d_r W (the area-weighted form of Petschek & Libersky 1993). In z it is the
-/// r-weighted m_j r_j Pi (1/r_i + 1/r_j) / 2 d_z W, whose pair forces between two rings are
-/// equal and opposite, so axial momentum is conserved to round-off (radial momentum is not a
-/// conserved quantity in r-z). Weighting the r part by r as well, as before, left a spurious
-/// inward force of order q / (2 rho r) on every compressed ring, largest next to the axis: it
-/// held the projectile back, and the rz crater at h = r_p was 32% smaller than the 3d quarter's
-/// (docs/validation.md). rj, wj = r_j / r_i: the neighbour's regularised radius and weight.
-inline void addMomentumRZ(const NeighbourData& a, const NeighbourData& b, const PairGeometry& g, const double t[6],
-                          double Pi, double vg, double inv_ri, double ri, double rj, double wj, PairSums& s) {
-  const double mj = b.m;
-  const double mr = mj * rj, Pz = 0.5 * Pi * (inv_ri + 1.0 / rj);
-  s.gr += mr * g.gx;  // sum_j m_j r_j d_r W: the discrete grad(eta) of the hoop balance
-  s.ax += mr * (t[0] * g.gx + t[3] * g.gy + t[4] * g.gz) - mj * Pi * g.gx;
-  s.ay += mr * (t[3] * g.gx + t[1] * g.gy + t[5] * g.gz);  // gy = 0 in r-z: the theta row is the hoop term
-  s.az += mr * (t[4] * g.gx + t[5] * g.gy + (t[2] - Pz) * g.gz);
-  // Pressure part: the pairwise counterpart of the momentum sum, m_j r_j (p_i / (rho_i^2 r_i) +
-  // p_j / (rho_j^2 r_j)) = m_j (w_j p_i / rho_i^2 + p_j / rho_j^2).
-  s.du -= 0.5 * mj * (wj * a.pr + b.pr) * vg;
-  // Viscous heating: half of minus the power of the pair's viscous forces above (planar in r,
-  // r-weighted in z) per unit ring mass of i, so that the semi-discrete budget closes. It
-  // includes the work of the viscous pressure on the hoop strain (the r_i v_r,i - r_j v_r,j),
-  // and reduces to the 3d m_j Pi (v_i - v_j) . grad W / 2 for r_i = r_j.
-  if (Pi != 0.0) {
-    const double q = 0.5 * mj * Pi * inv_ri * (g.gx * (ri * a.vx - rj * b.vx) + 0.5 * (ri + rj) * g.gz * (a.vz - b.vz));
-    s.du += q;
-    s.du_visc += q;
+void NeighbourColumns::gather(const NeighbourData& a, const std::vector<NeighbourData>& packed, const uint32_t* list,
+                              size_t count, double rc2) {
+  reserve(count + kLanes);
+  double* col[kFields];
+  for (int f = 0; f < kFields; ++f) col[f] = column(f);
+  auto put = [&](size_t n, const NeighbourData& b) {
+    col[0][n] = b.x; col[1][n] = b.y; col[2][n] = b.z;
+    col[3][n] = b.vx; col[4][n] = b.vy; col[5][n] = b.vz;
+    col[6][n] = b.m; col[7][n] = b.V; col[8][n] = b.rho; col[9][n] = b.c; col[10][n] = b.cs; col[11][n] = b.pr;
+    for (int t = 0; t < 6; ++t) col[12 + t][n] = b.T[t];
+  };
+  size_t n = 0;
+  for (size_t q = 0; q < count; ++q) {
+    const NeighbourData& b = packed[list[q]];
+    const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+    if (dx * dx + dy * dy + dz * dz >= rc2) continue;
+    put(n++, b);
   }
+  size_ = n;
+  NeighbourData pad = a;
+  pad.m = pad.V = pad.cs = 0.0;
+  for (; n < padded(); ++n) put(n, pad);
 }
-
-/// One neighbour b of particle a (inv_ri, ri: the regularised radius of a in rz), added to the
-/// sums: continuity and the velocity gradient, momentum and energy, Monaghan viscosity. RZ is
-/// the geometry, a compile-time policy: in 3d the ring weights are 1 and drop out exactly.
-template <bool RZ>
-inline void addPair(const NeighbourData& a, const NeighbourData& b, const PairConstants& k, double inv_ri, double ri,
-                    PairSums& s) {
-  PairGeometry g;
-  g.dx = a.x - b.x; g.dy = a.y - b.y; g.dz = a.z - b.z;
-  g.r2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz;
-  if (g.r2 >= k.rc2) return;
-  ++s.count;
-  s.cs_max = std::max(s.cs_max, b.cs);
-  const double W = k.norm * std::exp(-g.r2 * k.inv_h2);
-  g.F = -2.0 * k.inv_h2 * W;
-  g.gx = g.F * g.dx; g.gy = g.F * g.dy; g.gz = g.F * g.dz;
-  const double dvx = b.vx - a.vx, dvy = b.vy - a.vy, dvz = b.vz - a.vz;
-  const double vg = dvx * g.gx + dvy * g.gy + dvz * g.gz;
-  // r-z: the velocity gradient that is the exact counterpart of the r-weighted momentum sum
-  // below weights each neighbour by r_j / r_i, (1/eta_i) sum_j m_j r_j (...) with eta = rho r.
-  // With the plain planar weights the strain rate near the axis (r_j / r_i up to 3 between the
-  // first two rings) was not conjugate to the force, and a smooth shear mode of the axis rings
-  // grew by e every ~20 h / V_p whatever the time step (measured on the P-wave column).
-  const double rj = RZ ? std::max(std::abs(b.x), k.axis_r) : 1.0;  // r-z: regularised |r_j|
-  const double wj = RZ ? rj * inv_ri : 1.0;
-  addGradients(g, dvx, dvy, dvz, RZ ? b.V * wj : b.V, RZ ? b.m * wj : b.m, s);
-  const double Pi = viscosity(a, b, k, g, dvx, dvy, dvz, s);
-  const double t[6] = {a.T[0] + b.T[0], a.T[1] + b.T[1], a.T[2] + b.T[2],
-                       a.T[3] + b.T[3], a.T[4] + b.T[4], a.T[5] + b.T[5]};
-  if constexpr (RZ) addMomentumRZ(a, b, g, t, Pi, vg, inv_ri, ri, rj, wj, s);
-  else addMomentum3d(a, b, g, t, Pi, vg, s);
-}
-
-}  // namespace
 
 void RateEvaluator::packNeighbourData(const Particles& P, const std::vector<uint8_t>* needed) {
   const size_t n = P.size();
@@ -239,19 +142,25 @@ void RateEvaluator::pairLoop(const Particles& P, Rates& out, const std::vector<u
   const PairConstants k{cfg_.h, cfg_.h * cfg_.h, kernel_.radius2(), kernel_.norm(), kernel_.invH2(),
                         cfg_.alpha, cfg_.beta, cfg_.axisRadius()};
   double dt_min = std::numeric_limits<double>::infinity();
-#pragma omp parallel for schedule(dynamic, 256) reduction(min : dt_min)
-  for (size_t r = 0; r < real_slots_.size(); ++r) {
-    const uint32_t ki = real_slots_[r];
-    const size_t i = packed_src_[ki];
-    if (active && !(*active)[i]) continue;
-    const NeighbourData& a = packed_[ki];
-    PairSums s;
-    const double inv_ri = RZ ? 1.0 / std::max(a.x, k.axis_r) : 1.0;
-    const double ri = 1.0 / inv_ri;  // r-z: the regularised radius of i (as the weights see it)
-    for (uint32_t q = list_start_[r]; q < list_start_[r + 1]; ++q) addPair<RZ>(a, packed_[list_[q]], k, inv_ri, ri, s);
-    neighbours_[i] = s.count;
-    out.dt[i] = finishParticle<RZ>(P, i, a, s, out);
-    dt_min = std::min(dt_min, out.dt[i]);
+#pragma omp parallel
+  {
+    NeighbourColumns nb;  // this thread's gather buffer
+#pragma omp for schedule(dynamic, 256) reduction(min : dt_min)
+    for (size_t r = 0; r < real_slots_.size(); ++r) {
+      const uint32_t ki = real_slots_[r];
+      const size_t i = packed_src_[ki];
+      if (active && !(*active)[i]) continue;
+      const NeighbourData& a = packed_[ki];
+      nb.gather(a, packed_, list_.data() + list_start_[r], list_start_[r + 1] - list_start_[r], k.rc2);
+      const double inv_ri = RZ ? 1.0 / std::max(a.x, k.axis_r) : 1.0;
+      const double ri = 1.0 / inv_ri;  // r-z: the regularised radius of i (as the weights see it)
+      LaneSums lanes;
+      for (size_t q0 = 0; q0 < nb.padded(); q0 += kLanes) addPairs<RZ>(a, nb, q0, k, inv_ri, ri, lanes);
+      const PairSums s = lanes.total(int(nb.size()));
+      neighbours_[i] = s.count;
+      out.dt[i] = finishParticle<RZ>(P, i, a, s, out);
+      dt_min = std::min(dt_min, out.dt[i]);
+    }
   }
   out.dt_limit = dt_min;
 }

@@ -1,0 +1,193 @@
+#pragma once
+/// @file pair_terms.hpp
+/// @brief The terms of one particle-neighbour pair of the balance laws (docs/model.md 1), as
+/// small pure functions on Lanes (kLanes neighbours at once, lanes.hpp), and the lane-wise
+/// sums they add to. The pair loop (rates.cpp) gathers a particle's neighbours inside the
+/// cut-off into columns and runs these over kLanes neighbours at a time: lane l sums the
+/// neighbours l, l + kLanes, ..., and the lanes are added in a fixed order at the end, so a
+/// particle's sums depend on its neighbour list only, never on the thread count.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "sph/gaussian_exp.hpp"
+#include "sph/lanes.hpp"
+#include "sph/rates.hpp"
+
+namespace crater {
+
+/// Constants of one evaluation's pair loop.
+struct PairConstants {
+  double h, h2, rc2, norm, inv_h2, alpha, beta, axis_r;
+};
+
+/// The sums over one particle's neighbours (docs/model.md 1).
+struct PairSums {
+  double A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  ///< sum V_j (v_j - v_i) (x) gradW
+  double B[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  ///< sum m_j (v_j - v_i) (x) gradW
+  double M[6] = {0, 0, 0, 0, 0, 0};                   ///< sum V_j gradW (x) (x_j - x_i): xx yy zz xy xz yz
+  double ax = 0, ay = 0, az = 0, du = 0, du_visc = 0, mu_max = 0, gr = 0;
+  double cs_max = 0;  ///< the fastest signal speed among the neighbours
+  int count = 0;
+};
+
+/// PairSums, one partial sum per lane.
+struct LaneSums {
+  Lanes A[9] = {}, B[9] = {}, M[6] = {};
+  Lanes ax = {}, ay = {}, az = {}, du = {}, du_visc = {}, mu_max = {}, gr = {}, cs_max = {};
+
+  /// The lanes added in a fixed order (sumLanes).
+  PairSums total(int count) const {
+    PairSums s;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        s.A[a][b] = sumLanes(A[3 * a + b]);
+        s.B[a][b] = sumLanes(B[3 * a + b]);
+      }
+    for (int a = 0; a < 6; ++a) s.M[a] = sumLanes(M[a]);
+    s.ax = sumLanes(ax); s.ay = sumLanes(ay); s.az = sumLanes(az);
+    s.du = sumLanes(du); s.du_visc = sumLanes(du_visc); s.gr = sumLanes(gr);
+    s.mu_max = maxOfLanes(mu_max);
+    s.cs_max = maxOfLanes(cs_max);
+    s.count = count;
+    return s;
+  }
+};
+
+/// One particle's neighbours inside the cut-off, in list order, one array per field of
+/// NeighbourData, padded to a multiple of kLanes with massless copies of the particle itself
+/// (zero mass, volume and signal speed, its own position and velocity), which add exactly 0
+/// to every sum.
+class NeighbourColumns {
+ public:
+  const double *x, *y, *z, *vx, *vy, *vz, *m, *V, *rho, *c, *cs, *pr, *T[6];
+
+  /// Gathers the candidates list[0 .. count) of particle a from packed that lie within the
+  /// cut-off (r^2 < rc2, the test of docs/model.md 1's truncated kernel).
+  void gather(const NeighbourData& a, const std::vector<NeighbourData>& packed, const uint32_t* list, size_t count,
+              double rc2);
+  /// Neighbours inside the cut-off; padded(): rounded up to whole lanes.
+  size_t size() const { return size_; }
+  size_t padded() const { return (size_ + kLanes - 1) / kLanes * kLanes; }
+
+ private:
+  static constexpr int kFields = 18;
+  std::vector<double> buf_;
+  size_t cap_ = 0, size_ = 0;
+  void reserve(size_t n);
+  double* column(int f) { return buf_.data() + f * cap_; }
+};
+
+/// The pair's separation and kernel gradient, grad_i W = F (x_i - x_j), and relative velocity.
+struct PairGeometry {
+  Lanes dx, dy, dz, r2, F, gx, gy, gz, dvx, dvy, dvz;
+};
+
+/// Continuity, the velocity gradient and the kernel-correction moments (docs/model.md 1): the
+/// neighbour's volume Vj and mass mB as the geometry weights them.
+inline void addGradients(const PairGeometry& g, Lanes Vj, Lanes mB, LaneSums& s) {
+  s.A[0] += Vj * g.dvx * g.gx; s.A[1] += Vj * g.dvx * g.gy; s.A[2] += Vj * g.dvx * g.gz;
+  s.A[3] += Vj * g.dvy * g.gx; s.A[4] += Vj * g.dvy * g.gy; s.A[5] += Vj * g.dvy * g.gz;
+  s.A[6] += Vj * g.dvz * g.gx; s.A[7] += Vj * g.dvz * g.gy; s.A[8] += Vj * g.dvz * g.gz;
+  s.B[0] += mB * g.dvx * g.gx; s.B[1] += mB * g.dvx * g.gy; s.B[2] += mB * g.dvx * g.gz;
+  s.B[3] += mB * g.dvy * g.gx; s.B[4] += mB * g.dvy * g.gy; s.B[5] += mB * g.dvy * g.gz;
+  s.B[6] += mB * g.dvz * g.gx; s.B[7] += mB * g.dvz * g.gy; s.B[8] += mB * g.dvz * g.gz;
+  const Lanes VF = -Vj * g.F;  // gradW (x) (x_j - x_i) = -F dx (x) dx
+  s.M[0] += VF * g.dx * g.dx; s.M[1] += VF * g.dy * g.dy; s.M[2] += VF * g.dz * g.dz;
+  s.M[3] += VF * g.dx * g.dy; s.M[4] += VF * g.dx * g.dz; s.M[5] += VF * g.dy * g.dz;
+}
+
+/// Monaghan viscosity Pi (docs/model.md 1), approaching pairs only, (v_i - v_j).(x_i - x_j) < 0;
+/// 0 for the others. c_a, c_b: bulk sound speeds; rho_a, rho_b: densities.
+inline Lanes viscosity(const PairConstants& k, const PairGeometry& g, double c_a, Lanes c_b, double rho_a,
+                       Lanes rho_b, LaneSums& s) {
+  const Lanes vr = -(g.dvx * g.dx + g.dvy * g.dy + g.dvz * g.dz);
+  const Lanes zero = {};
+  const auto approaching = vr < 0.0;
+  const Lanes mu = k.h * vr / (g.r2 + 0.01 * k.h2);
+  s.mu_max = maxLanes(s.mu_max, approaching ? -mu : zero);
+  const Lanes Pi = (-k.alpha * mu * 0.5 * (c_a + c_b) + k.beta * mu * mu) / (0.5 * (rho_a + rho_b));
+  return approaching ? Pi : zero;
+}
+
+/// 3d momentum, m_j [sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi I] . grad_i W, and energy (its
+/// pressure and viscosity part). t: T_i + T_j (xx yy zz xy xz yz); vg: (v_j - v_i) . grad_i W;
+/// pr: p_i / rho_i^2 + p_j / rho_j^2.
+inline void addMomentum3d(const PairGeometry& g, Lanes mj, const Lanes t[6], Lanes pr, Lanes Pi, Lanes vg,
+                          LaneSums& s) {
+  s.ax += mj * ((t[0] - Pi) * g.gx + t[3] * g.gy + t[4] * g.gz);
+  s.ay += mj * (t[3] * g.gx + (t[1] - Pi) * g.gy + t[5] * g.gz);
+  s.az += mj * (t[4] * g.gx + t[5] * g.gy + (t[2] - Pi) * g.gz);
+  s.du -= 0.5 * mj * (pr + Pi) * vg;
+  s.du_visc -= 0.5 * mj * Pi * vg;
+}
+
+/// r-z momentum and energy (Brookshaw; Garcia-Senz et al. 2009): with the mass per radian
+/// m_j r_j and the planar density eta = rho r, (1/eta) div(r sigma) = sum_j m_j r_j (T_i + T_j) .
+/// grad W, T = sigma / (rho^2 r). The (sigma_rr) / r and sigma_rz / r hoop terms are inside this
+/// sum; only -sigma_tt / (rho r) is left for the particle (RateEvaluator::finishParticle).
+///
+/// Viscosity. Pi is a pair pressure (Pi ~ q / rho^2) and, like p, isotropic: its hoop component
+/// q_tt = q_rr cancels the q_rr / r of div(r sigma), so in r it exerts only -grad q / rho, the
+/// planar sum m_j Pi d_r W (the area-weighted form of Petschek & Libersky 1993). In z it is the
+/// r-weighted m_j r_j Pi (1/r_i + 1/r_j) / 2 d_z W, whose pair forces between two rings are
+/// equal and opposite, so axial momentum is conserved to round-off (radial momentum is not a
+/// conserved quantity in r-z). Weighting the r part by r as well, as before, left a spurious
+/// inward force of order q / (2 rho r) on every compressed ring, largest next to the axis: it
+/// held the projectile back, and the rz crater at h = r_p was 32% smaller than the 3d quarter's
+/// (docs/validation.md). rj, wj = r_j / r_i: the neighbour's regularised radius and weight;
+/// pr_i, pr_j: p / rho^2 of the particle and the neighbour; vxi, vxj: the radial velocities.
+inline void addMomentumRZ(const PairGeometry& g, Lanes mj, const Lanes t[6], double pr_i, Lanes pr_j, Lanes Pi,
+                          Lanes vg, double inv_ri, double ri, Lanes rj, Lanes wj, double vxi, Lanes vxj, LaneSums& s) {
+  const Lanes mr = mj * rj, Pz = 0.5 * Pi * (inv_ri + 1.0 / rj);
+  s.gr += mr * g.gx;  // sum_j m_j r_j d_r W: the discrete grad(eta) of the hoop balance
+  s.ax += mr * (t[0] * g.gx + t[3] * g.gy + t[4] * g.gz) - mj * Pi * g.gx;
+  s.ay += mr * (t[3] * g.gx + t[1] * g.gy + t[5] * g.gz);  // gy = 0 in r-z: the theta row is the hoop term
+  s.az += mr * (t[4] * g.gx + t[5] * g.gy + (t[2] - Pz) * g.gz);
+  // Pressure part: the pairwise counterpart of the momentum sum, m_j r_j (p_i / (rho_i^2 r_i) +
+  // p_j / (rho_j^2 r_j)) = m_j (w_j p_i / rho_i^2 + p_j / rho_j^2).
+  s.du -= 0.5 * mj * (wj * pr_i + pr_j) * vg;
+  // Viscous heating: half of minus the power of the pair's viscous forces above (planar in r,
+  // r-weighted in z) per unit ring mass of i, so that the semi-discrete budget closes. It
+  // includes the work of the viscous pressure on the hoop strain (the r_i v_r,i - r_j v_r,j),
+  // and reduces to the 3d m_j Pi (v_i - v_j) . grad W / 2 for r_i = r_j. (0 when Pi = 0.)
+  const Lanes q = 0.5 * mj * Pi * inv_ri * (g.gx * (ri * vxi - rj * vxj) + 0.5 * (ri + rj) * g.gz * -g.dvz);
+  s.du += q;
+  s.du_visc += q;
+}
+
+/// The kLanes neighbours q0 .. q0 + kLanes - 1 of particle a (inv_ri, ri: the regularised
+/// radius of a in rz), added to the sums: continuity and the velocity gradient, momentum and
+/// energy, Monaghan viscosity. RZ is the geometry, a compile-time policy: in 3d the ring
+/// weights are 1 and drop out exactly.
+template <bool RZ>
+inline void addPairs(const NeighbourData& a, const NeighbourColumns& b, size_t q0, const PairConstants& k,
+                     double inv_ri, double ri, LaneSums& s) {
+  const Lanes bx = loadLanes(b.x + q0), bm = loadLanes(b.m + q0), bV = loadLanes(b.V + q0);
+  PairGeometry g;
+  g.dx = a.x - bx; g.dy = a.y - loadLanes(b.y + q0); g.dz = a.z - loadLanes(b.z + q0);
+  g.r2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz;
+  s.cs_max = maxLanes(s.cs_max, loadLanes(b.cs + q0));
+  const Lanes W = k.norm * gaussianExp(-g.r2 * k.inv_h2);
+  g.F = -2.0 * k.inv_h2 * W;
+  g.gx = g.F * g.dx; g.gy = g.F * g.dy; g.gz = g.F * g.dz;
+  const Lanes bvx = loadLanes(b.vx + q0);
+  g.dvx = bvx - a.vx; g.dvy = loadLanes(b.vy + q0) - a.vy; g.dvz = loadLanes(b.vz + q0) - a.vz;
+  const Lanes vg = g.dvx * g.gx + g.dvy * g.gy + g.dvz * g.gz;
+  // r-z: the velocity gradient that is the exact counterpart of the r-weighted momentum sum
+  // below weights each neighbour by r_j / r_i, (1/eta_i) sum_j m_j r_j (...) with eta = rho r.
+  // With the plain planar weights the strain rate near the axis (r_j / r_i up to 3 between the
+  // first two rings) was not conjugate to the force, and a smooth shear mode of the axis rings
+  // grew by e every ~20 h / V_p whatever the time step (measured on the P-wave column).
+  const Lanes rj = RZ ? maxLanes(absLanes(bx), broadcast(k.axis_r)) : broadcast(1.0);  // regularised |r_j|
+  const Lanes wj = rj * inv_ri;
+  addGradients(g, RZ ? bV * wj : bV, RZ ? bm * wj : bm, s);
+  const Lanes Pi = viscosity(k, g, a.c, loadLanes(b.c + q0), a.rho, loadLanes(b.rho + q0), s);
+  Lanes t[6];
+  for (int c = 0; c < 6; ++c) t[c] = a.T[c] + loadLanes(b.T[c] + q0);
+  if constexpr (RZ) addMomentumRZ(g, bm, t, a.pr, loadLanes(b.pr + q0), Pi, vg, inv_ri, ri, rj, wj, a.vx, bvx, s);
+  else addMomentum3d(g, bm, t, a.pr + loadLanes(b.pr + q0), Pi, vg, s);
+}
+
+}  // namespace crater
