@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <vector>
 
 #include "sph/gaussian_exp.hpp"
@@ -55,29 +56,66 @@ struct LaneSums {
   }
 };
 
-/// One particle's neighbours inside the cut-off, in list order, one array per field of
-/// NeighbourData, padded to a multiple of kLanes with massless copies of the particle itself
-/// (zero mass, volume and signal speed, its own position and velocity), which add exactly 0
-/// to every sum.
-class NeighbourColumns {
+/// One particle's neighbours inside the cut-off, in list order, as pointers to their packed
+/// records, padded to a multiple of kLanes with a massless copy of the particle itself (zero
+/// mass, volume and signal speed, its own position and velocity), which adds exactly 0 to
+/// every sum. The lanes read the records through the pointers: copying the records into
+/// columns first cost as much as the arithmetic (measured: 25% of a 3d run against 35%).
+class NeighbourSet {
  public:
-  const double *x, *y, *z, *vx, *vy, *vz, *m, *V, *rho, *c, *cs, *pr, *T[6];
-
-  /// Gathers the candidates list[0 .. count) of particle a from packed that lie within the
-  /// cut-off (r^2 < rc2, the test of docs/model.md 1's truncated kernel).
+  /// The candidates list[0 .. count) of particle a in packed that lie within the cut-off
+  /// (r^2 < rc2, the truncated kernel of docs/model.md 1).
   void gather(const NeighbourData& a, const std::vector<NeighbourData>& packed, const uint32_t* list, size_t count,
-              double rc2);
+              double rc2) {
+    ptr_.resize(count + kLanes);
+    size_t n = 0;
+    for (size_t q = 0; q < count; ++q) {
+      const NeighbourData* b = &packed[list[q]];
+      const double dx = a.x - b->x, dy = a.y - b->y, dz = a.z - b->z;
+      ptr_[n] = b;
+      n += dx * dx + dy * dy + dz * dz < rc2;  // branch-free: kept when inside
+    }
+    size_ = n;
+    pad_ = a;
+    pad_.m = pad_.V = pad_.cs = 0.0;
+    for (; n < padded(); ++n) ptr_[n] = &pad_;
+  }
+  /// W / norm = exp(-r^2 / h^2) of every neighbour, into kernel(): a pass of its own, whose
+  /// chunks are independent, so that the series of gaussianExp overlaps across neighbours
+  /// instead of stalling the pair terms behind it.
+  void computeKernel(const NeighbourData& a, double inv_h2) {
+    w_.resize(padded());
+    for (size_t q0 = 0; q0 < padded(); q0 += kLanes) {
+      const NeighbourData* const* b = at(q0);
+      const Lanes dx = a.x - Lanes{b[0]->x, b[1]->x, b[2]->x, b[3]->x};
+      const Lanes dy = a.y - Lanes{b[0]->y, b[1]->y, b[2]->y, b[3]->y};
+      const Lanes dz = a.z - Lanes{b[0]->z, b[1]->z, b[2]->z, b[3]->z};
+      const Lanes e = gaussianExp(-(dx * dx + dy * dy + dz * dz) * inv_h2);
+      std::memcpy(w_.data() + q0, &e, sizeof e);
+    }
+  }
+  /// exp(-r^2 / h^2) of neighbours q0 .. q0 + kLanes - 1 (computeKernel first).
+  Lanes kernel(size_t q0) const { return loadLanes(w_.data() + q0); }
   /// Neighbours inside the cut-off; padded(): rounded up to whole lanes.
   size_t size() const { return size_; }
   size_t padded() const { return (size_ + kLanes - 1) / kLanes * kLanes; }
+  /// The records of neighbours q0 .. q0 + kLanes - 1.
+  const NeighbourData* const* at(size_t q0) const { return ptr_.data() + q0; }
 
  private:
-  static constexpr int kFields = 18;
-  std::vector<double> buf_;
-  size_t cap_ = 0, size_ = 0;
-  void reserve(size_t n);
-  double* column(int f) { return buf_.data() + f * cap_; }
+  std::vector<const NeighbourData*> ptr_;
+  std::vector<double> w_;
+  NeighbourData pad_;
+  size_t size_ = 0;
 };
+
+/// Field f of the kLanes records p[0 .. kLanes).
+inline Lanes field(const NeighbourData* const* p, double NeighbourData::*f) {
+  return Lanes{p[0]->*f, p[1]->*f, p[2]->*f, p[3]->*f};
+}
+inline Lanes stressField(const NeighbourData* const* p, int c) {
+  return Lanes{p[0]->T[c], p[1]->T[c], p[2]->T[c], p[3]->T[c]};
+}
 
 /// The pair's separation and kernel gradient, grad_i W = F (x_i - x_j), and relative velocity.
 struct PairGeometry {
@@ -162,18 +200,19 @@ inline void addMomentumRZ(const PairGeometry& g, Lanes mj, const Lanes t[6], dou
 /// energy, Monaghan viscosity. RZ is the geometry, a compile-time policy: in 3d the ring
 /// weights are 1 and drop out exactly.
 template <bool RZ>
-inline void addPairs(const NeighbourData& a, const NeighbourColumns& b, size_t q0, const PairConstants& k,
+inline void addPairs(const NeighbourData& a, const NeighbourSet& nb, size_t q0, const PairConstants& k,
                      double inv_ri, double ri, LaneSums& s) {
-  const Lanes bx = loadLanes(b.x + q0), bm = loadLanes(b.m + q0), bV = loadLanes(b.V + q0);
+  const NeighbourData* const* b = nb.at(q0);
+  const Lanes bx = field(b, &NeighbourData::x), bm = field(b, &NeighbourData::m), bV = field(b, &NeighbourData::V);
   PairGeometry g;
-  g.dx = a.x - bx; g.dy = a.y - loadLanes(b.y + q0); g.dz = a.z - loadLanes(b.z + q0);
+  g.dx = a.x - bx; g.dy = a.y - field(b, &NeighbourData::y); g.dz = a.z - field(b, &NeighbourData::z);
   g.r2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz;
-  s.cs_max = maxLanes(s.cs_max, loadLanes(b.cs + q0));
-  const Lanes W = k.norm * gaussianExp(-g.r2 * k.inv_h2);
+  s.cs_max = maxLanes(s.cs_max, field(b, &NeighbourData::cs));
+  const Lanes W = k.norm * nb.kernel(q0);
   g.F = -2.0 * k.inv_h2 * W;
   g.gx = g.F * g.dx; g.gy = g.F * g.dy; g.gz = g.F * g.dz;
-  const Lanes bvx = loadLanes(b.vx + q0);
-  g.dvx = bvx - a.vx; g.dvy = loadLanes(b.vy + q0) - a.vy; g.dvz = loadLanes(b.vz + q0) - a.vz;
+  const Lanes bvx = field(b, &NeighbourData::vx);
+  g.dvx = bvx - a.vx; g.dvy = field(b, &NeighbourData::vy) - a.vy; g.dvz = field(b, &NeighbourData::vz) - a.vz;
   const Lanes vg = g.dvx * g.gx + g.dvy * g.gy + g.dvz * g.gz;
   // r-z: the velocity gradient that is the exact counterpart of the r-weighted momentum sum
   // below weights each neighbour by r_j / r_i, (1/eta_i) sum_j m_j r_j (...) with eta = rho r.
@@ -183,11 +222,12 @@ inline void addPairs(const NeighbourData& a, const NeighbourColumns& b, size_t q
   const Lanes rj = RZ ? maxLanes(absLanes(bx), broadcast(k.axis_r)) : broadcast(1.0);  // regularised |r_j|
   const Lanes wj = rj * inv_ri;
   addGradients(g, RZ ? bV * wj : bV, RZ ? bm * wj : bm, s);
-  const Lanes Pi = viscosity(k, g, a.c, loadLanes(b.c + q0), a.rho, loadLanes(b.rho + q0), s);
+  const Lanes Pi = viscosity(k, g, a.c, field(b, &NeighbourData::c), a.rho, field(b, &NeighbourData::rho), s);
   Lanes t[6];
-  for (int c = 0; c < 6; ++c) t[c] = a.T[c] + loadLanes(b.T[c] + q0);
-  if constexpr (RZ) addMomentumRZ(g, bm, t, a.pr, loadLanes(b.pr + q0), Pi, vg, inv_ri, ri, rj, wj, a.vx, bvx, s);
-  else addMomentum3d(g, bm, t, a.pr + loadLanes(b.pr + q0), Pi, vg, s);
+  for (int c = 0; c < 6; ++c) t[c] = a.T[c] + stressField(b, c);
+  const Lanes pr_j = field(b, &NeighbourData::pr);
+  if constexpr (RZ) addMomentumRZ(g, bm, t, a.pr, pr_j, Pi, vg, inv_ri, ri, rj, wj, a.vx, bvx, s);
+  else addMomentum3d(g, bm, t, a.pr + pr_j, Pi, vg, s);
 }
 
 }  // namespace crater

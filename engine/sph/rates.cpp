@@ -46,39 +46,6 @@ void RateEvaluator::computeEos(const Particles& P, EosState& eos, const std::vec
   }
 }
 
-void NeighbourColumns::reserve(size_t n) {
-  if (n <= cap_) return;
-  cap_ = n + 64;
-  buf_.assign(kFields * cap_, 0.0);
-  const double** fields[kFields] = {&x, &y, &z, &vx, &vy, &vz, &m, &V, &rho, &c, &cs, &pr,
-                                    &T[0], &T[1], &T[2], &T[3], &T[4], &T[5]};
-  for (int f = 0; f < kFields; ++f) *fields[f] = column(f);
-}
-
-void NeighbourColumns::gather(const NeighbourData& a, const std::vector<NeighbourData>& packed, const uint32_t* list,
-                              size_t count, double rc2) {
-  reserve(count + kLanes);
-  double* col[kFields];
-  for (int f = 0; f < kFields; ++f) col[f] = column(f);
-  auto put = [&](size_t n, const NeighbourData& b) {
-    col[0][n] = b.x; col[1][n] = b.y; col[2][n] = b.z;
-    col[3][n] = b.vx; col[4][n] = b.vy; col[5][n] = b.vz;
-    col[6][n] = b.m; col[7][n] = b.V; col[8][n] = b.rho; col[9][n] = b.c; col[10][n] = b.cs; col[11][n] = b.pr;
-    for (int t = 0; t < 6; ++t) col[12 + t][n] = b.T[t];
-  };
-  size_t n = 0;
-  for (size_t q = 0; q < count; ++q) {
-    const NeighbourData& b = packed[list[q]];
-    const double dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
-    if (dx * dx + dy * dy + dz * dz >= rc2) continue;
-    put(n++, b);
-  }
-  size_ = n;
-  NeighbourData pad = a;
-  pad.m = pad.V = pad.cs = 0.0;
-  for (; n < padded(); ++n) put(n, pad);
-}
-
 void RateEvaluator::packNeighbourData(const Particles& P, const std::vector<uint8_t>* needed) {
   const size_t n = P.size();
   data_.resize(n);
@@ -126,11 +93,15 @@ void RateEvaluator::evaluateSome(const Particles& P, Rates& out, const std::vect
   neighbours_.resize(n, 0);
   packNeighbourData(P, needed);
   if (needsRebuild(P)) rebuild(P);
-  // The packed copy in the list's sorted order, ghosts refreshed from their sources.
+  // The packed copy in the list's sorted order, ghosts refreshed from their sources: only the
+  // needed ones (individual steps: the active particles' neighbours), which are all the pair
+  // loop reads.
   packed_.resize(packed_src_.size());
 #pragma omp parallel for schedule(static)
   for (size_t k = 0; k < packed_src_.size(); ++k) {
     const uint32_t s = packed_src_[k];
+    const size_t src = s < n ? size_t(s) : size_t(ghosts_[s - n].src);
+    if (needed && !(*needed)[src]) continue;
     packed_[k] = s < n ? data_[s] : ghostData(ghosts_[s - n]);
   }
   if (cfg_.geometry == Geometry::RZ) pairLoop<true>(P, out, active);
@@ -144,7 +115,7 @@ void RateEvaluator::pairLoop(const Particles& P, Rates& out, const std::vector<u
   double dt_min = std::numeric_limits<double>::infinity();
 #pragma omp parallel
   {
-    NeighbourColumns nb;  // this thread's gather buffer
+    NeighbourSet nb;  // this thread's neighbours of one particle
 #pragma omp for schedule(dynamic, 256) reduction(min : dt_min)
     for (size_t r = 0; r < real_slots_.size(); ++r) {
       const uint32_t ki = real_slots_[r];
@@ -152,6 +123,7 @@ void RateEvaluator::pairLoop(const Particles& P, Rates& out, const std::vector<u
       if (active && !(*active)[i]) continue;
       const NeighbourData& a = packed_[ki];
       nb.gather(a, packed_, list_.data() + list_start_[r], list_start_[r + 1] - list_start_[r], k.rc2);
+      nb.computeKernel(a, k.inv_h2);
       const double inv_ri = RZ ? 1.0 / std::max(a.x, k.axis_r) : 1.0;
       const double ri = 1.0 / inv_ri;  // r-z: the regularised radius of i (as the weights see it)
       LaneSums lanes;
