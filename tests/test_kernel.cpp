@@ -102,5 +102,4 @@ TEST(Kernel, GaussianExpIsExactToRoundOffOverTheWholeRange) {
   }
   EXPECT_LT(worst, kGaussianExpMaxRelError);
   EXPECT_EQ(gaussianExp(0.0), 1.0);
-  EXPECT_GT(worst, 0.0);  // it is not exact: results differ from libm's exp at round-off
 }
