@@ -2,8 +2,8 @@
 /// @file pair_terms.hpp
 /// @brief The terms of one particle-neighbour pair of the balance laws (docs/model.md 1), as
 /// small pure functions on Lanes (kLanes neighbours at once, lanes.hpp), and the lane-wise
-/// sums they add to. The pair loop (rates.cpp) gathers a particle's neighbours inside the
-/// cut-off into columns and runs these over kLanes neighbours at a time: lane l sums the
+/// sums they add to. The pair loop (rates.cpp) collects a particle's neighbours inside the
+/// cut-off (NeighbourSet) and runs these over kLanes neighbours at a time: lane l sums the
 /// neighbours l, l + kLanes, ..., and the lanes are added in a fixed order at the end, so a
 /// particle's sums depend on its neighbour list only, never on the thread count.
 #include <algorithm>
@@ -56,6 +56,14 @@ struct LaneSums {
   }
 };
 
+/// Field f of the kLanes records p[0 .. kLanes).
+inline Lanes field(const NeighbourData* const* p, double NeighbourData::*f) {
+  return Lanes{p[0]->*f, p[1]->*f, p[2]->*f, p[3]->*f};
+}
+inline Lanes stressField(const NeighbourData* const* p, int c) {
+  return Lanes{p[0]->T[c], p[1]->T[c], p[2]->T[c], p[3]->T[c]};
+}
+
 /// One particle's neighbours inside the cut-off, in list order, as pointers to their packed
 /// records, padded to a multiple of kLanes with a massless copy of the particle itself (zero
 /// mass, volume and signal speed, its own position and velocity), which adds exactly 0 to
@@ -87,9 +95,8 @@ class NeighbourSet {
     w_.resize(padded());
     for (size_t q0 = 0; q0 < padded(); q0 += kLanes) {
       const NeighbourData* const* b = at(q0);
-      const Lanes dx = a.x - Lanes{b[0]->x, b[1]->x, b[2]->x, b[3]->x};
-      const Lanes dy = a.y - Lanes{b[0]->y, b[1]->y, b[2]->y, b[3]->y};
-      const Lanes dz = a.z - Lanes{b[0]->z, b[1]->z, b[2]->z, b[3]->z};
+      const Lanes dx = a.x - field(b, &NeighbourData::x), dy = a.y - field(b, &NeighbourData::y),
+                  dz = a.z - field(b, &NeighbourData::z);
       const Lanes e = gaussianExp(-(dx * dx + dy * dy + dz * dz) * inv_h2);
       std::memcpy(w_.data() + q0, &e, sizeof e);
     }
@@ -108,14 +115,6 @@ class NeighbourSet {
   NeighbourData pad_;
   size_t size_ = 0;
 };
-
-/// Field f of the kLanes records p[0 .. kLanes).
-inline Lanes field(const NeighbourData* const* p, double NeighbourData::*f) {
-  return Lanes{p[0]->*f, p[1]->*f, p[2]->*f, p[3]->*f};
-}
-inline Lanes stressField(const NeighbourData* const* p, int c) {
-  return Lanes{p[0]->T[c], p[1]->T[c], p[2]->T[c], p[3]->T[c]};
-}
 
 /// The pair's separation and kernel gradient, grad_i W = F (x_i - x_j), and relative velocity.
 struct PairGeometry {
