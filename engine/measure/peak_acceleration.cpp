@@ -7,8 +7,7 @@ namespace crater {
 void PeakAcceleration::afterStep(const Particles& P, const Rates& r, const std::vector<uint8_t>* only) {
   const size_t n = std::min(P.size(), peak_az_.size());
   // Per-particle maxima: independent, so the same in any thread order.
-  // A marked subset (the few particles ending a step inside a cycle) is too little work to share.
-#pragma omp parallel for schedule(static) if (!only)
+#pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) {
     if ((only && !(*only)[i]) || !movingTarget(P, i)) continue;
     const double az = r.dv[i].z();

@@ -83,8 +83,9 @@ void ShockAttenuation::afterStep(double t, const Particles& P, const std::vector
 void ShockAttenuation::updatePeaks(const Particles& P, const std::vector<Material>& mats, const StrikeState& strike,
                                    const std::vector<uint8_t>* only) {
   const size_t n = std::min(P.size(), peak_dp_.size());
-  // One equation-of-state call per particle (below run-to-run noise: docs/performance.md).
-#pragma omp parallel for schedule(static) if (!only)  // a marked subset is too little work to share
+  // One equation-of-state call per particle (below run-to-run noise: docs/performance.md); with
+  // individual steps the marked subset is most of the sand at some stages, so it is shared too.
+#pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i)
     if ((!only || (*only)[i]) && movingTarget(P, i))
       peak_dp_[i] = std::max(peak_dp_[i], mats[P.material[i]].pressure(P.rho[i]) - strike.p0[i]);

@@ -9,10 +9,14 @@
 namespace crater {
 
 namespace {
-/// Wall time per particle and step (two rate evaluations), measured on the 2-core machine of
-/// docs/performance.md (studies/rz_vs_3d.json): 1.20 and 1.39 us for the 3d quarter, 0.94 and
-/// 0.69 us for rz, at h = 0.5 and 0.25 cm. The 3d figure, so that the bound is not optimistic.
+/// Wall time per particle and step (two rate evaluations) on the 2-core machine of
+/// docs/performance.md. Global steps (studies/rz_vs_3d.json): 1.20 and 1.39 us for the 3d
+/// quarter, 0.94 and 0.69 us for rz, at h = 0.5 and 0.25 cm; the 3d figure, so that the bound is
+/// not optimistic. Individual steps pay the bookkeeping of the stages on top: 1.46 us on
+/// the 3d quarter of the reference scene (2 threads; docs/performance.md, the 3d reference run),
+/// 1.96 us for the reference rz scene (one thread); the larger, again.
 constexpr double kSecondsPerParticleStep = 1.2e-6;
+constexpr double kSecondsPerParticleStepIndividual = 2.0e-6;
 }  // namespace
 
 namespace {
@@ -21,14 +25,19 @@ namespace {
 nlohmann::json particlesAndCost(const Scene& s) {
   const Material tm = s.targetMaterial();
   const ParticleCount n = countParticles(s);
-  double c = tm.granular.vp(tm.granular.rho0() * s.gravity * s.target.depth + 1.0);
+  const double c_sand = tm.granular.vp(tm.granular.rho0() * s.gravity * s.target.depth + 1.0);
+  double c = c_sand;
   if (s.projectile.present) c = std::max(c, s.projectileMaterial().elastic.vp());
   const double speed = s.projectile.present ? s.projectile.speed : 0.0;
   // The Courant step (docs/model.md 1) with the fastest signal at the start (usually the
-  // projectile's elastic wave); viscosity shortens it for a while after contact.
-  const double dt = s.run.cfl * s.h / (c + speed);
+  // projectile's elastic wave); viscosity shortens it for a while after contact. With
+  // individual steps each sand particle steps at its own limit, the shortest at the target's
+  // floor (the bound taken: the shocked sand's short steps pass in the first milliseconds);
+  // the projectile's few particles in the finer bins add little.
+  const double dt = s.individual_steps ? s.run.cfl * s.h / c_sand : s.run.cfl * s.h / (c + speed);
   const double steps = s.run.end_time / dt;
-  const double wall = steps * n.total * kSecondsPerParticleStep;
+  const double per_step = s.individual_steps ? kSecondsPerParticleStepIndividual : kSecondsPerParticleStep;
+  const double wall = steps * n.total * per_step;
   nlohmann::json j;
   auto count = [](double v) { return nlohmann::json(static_cast<unsigned long long>(std::llround(v))); };
   j["particles"] = {{"total", count(n.total)}, {"target", count(n.target)}, {"wall", count(n.wall)},
@@ -39,7 +48,8 @@ nlohmann::json particlesAndCost(const Scene& s) {
                {"steps_at_most", std::llround(steps)},
                {"wall_s_at_most", wall},
                {"auto_end", s.run.auto_end},
-               {"seconds_per_particle_step", kSecondsPerParticleStep}};
+               {"time_steps", s.individual_steps ? "individual" : "global"},
+               {"seconds_per_particle_step", per_step}};
   return j;
 }
 
@@ -162,14 +172,15 @@ std::string describePlan(const nlohmann::json& j) {
   std::snprintf(line, sizeof line,
                 "particles (%s): %s%llu (%llu target, %llu of them wall, %llu projectile), about %.3g GB; limit "
                 "%llu%s\n"
-                "cost: time step ~%.3g s, at most %lld steps to %.3g s%s, about %.3g s wall on 2 cores (%.2g us per "
-                "particle-step)\n",
+                "cost: time step ~%.3g s (%s steps), at most %lld steps to %.3g s%s, about %.3g s wall on 2 cores "
+                "(%.2g us per particle-step)\n",
                 j["model"].get<std::string>().c_str(), n["exact"].get<bool>() ? "" : "about ",
                 n["total"].get<unsigned long long>(), n["target"].get<unsigned long long>(),
                 n["wall"].get<unsigned long long>(), n["projectile"].get<unsigned long long>(),
                 n["memory_bytes"].get<double>() / 1e9, n["limit"].get<unsigned long long>(),
                 over ? " (crater run refuses this; raise it with --max-particles or run.max_particles)" : "",
-                k["time_step_s"].get<double>(), k["steps_at_most"].get<long long>(), k["end_time_s"].get<double>(),
+                k["time_step_s"].get<double>(), k["time_steps"].get<std::string>().c_str(),
+                k["steps_at_most"].get<long long>(), k["end_time_s"].get<double>(),
                 k["auto_end"].get<bool>() ? " (auto end: usually fewer)" : "", k["wall_s_at_most"].get<double>(),
                 1e6 * k["seconds_per_particle_step"].get<double>());
   out += line;

@@ -9,6 +9,21 @@ namespace crater {
 
 namespace {
 constexpr int64_t kTicks = int64_t(1) << (BlockIntegrator::kMaxBin + 1);  ///< ticks per cycle
+
+/// How many entries are marked (an integer sum: the same in any order).
+size_t countMarked(const std::vector<uint8_t>& v) {
+  size_t c = 0;
+#pragma omp parallel for schedule(static) reduction(+ : c)
+  for (size_t i = 0; i < v.size(); ++i) c += v[i];
+  return c;
+}
+
+/// Set a mark shared between threads: only ever 0 -> 1, so the marks do not depend on the
+/// order the threads write them in.
+inline void mark(uint8_t& flag) {
+#pragma omp atomic write
+  flag = 1;
+}
 }  // namespace
 
 int64_t BlockIntegrator::stepFor(double dt, int64_t t, int64_t limit) const {
@@ -52,59 +67,71 @@ void BlockIntegrator::predictState(size_t i, int64_t t, const std::vector<Materi
 
 bool BlockIntegrator::startSteps(int64_t t, const RateEvaluator& ev) {
   const size_t n = start_.size();
-  // Each starting particle: its own stable step, at most 4 times its neighbours' (their steps
-  // before this time: the choice depends on no order).
-  std::vector<int64_t> len = len_;
-#pragma omp parallel for schedule(static)
+  new_len_.resize(n);
+  std::fill(active_.begin(), active_.end(), 0);
+  bool woke = false;
+#pragma omp parallel for schedule(static) reduction(|| : woke)
   for (size_t i = 0; i < n; ++i) {
     if (!at_start_[i]) continue;
+    // Its own stable step, at most 4 times its neighbours' (their steps before this time: the
+    // choice depends on no order).
     int64_t limit = kTicks;
     ev.forEachNeighbour(i, [&](size_t j) { limit = std::min(limit, 4 * len_[j]); });
-    len[i] = stepFor(eval_.dt[i], t, limit);
-  }
-  for (size_t i = 0; i < n; ++i)
-    if (at_start_[i]) {
-      start_.x[i] = view_.x[i];
-      t0_[i] = t;
-      len_[i] = len[i];
-      r0_.dv[i] = eval_.dv[i]; r0_.drho[i] = eval_.drho[i]; r0_.du[i] = eval_.du[i];
-      r0_.du_viscous[i] = eval_.du_viscous[i]; r0_.du_deviatoric[i] = eval_.du_deviatoric[i]; r0_.dS[i] = eval_.dS[i];
-    }
-  // Wake-up: a particle whose neighbour now steps more than 4 times faster cuts its step here
-  // (from the starters' side: only their neighbours can be woken; the mark is idempotent).
-  bool woke = false;
-  std::fill(active_.begin(), active_.end(), 0);
-  for (size_t i = 0; i < n; ++i) {
-    if (!at_start_[i]) continue;
+    const int64_t len = stepFor(eval_.dt[i], t, limit);
+    new_len_[i] = len;
+    // Wake-up: a neighbour in the middle of a step more than 4 times longer cuts it here (from
+    // the starters' side: only their neighbours can be woken; the mark is idempotent).
     ev.forEachNeighbour(i, [&](size_t j) {
-      if (!at_start_[j] && !at_mid_[j] && len_[j] > 4 * len_[i]) {
-        active_[j] = 1;
+      if (!at_start_[j] && !at_mid_[j] && len_[j] > 4 * len) {
+        mark(active_[j]);
         woke = true;
       }
     });
   }
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i)
+    if (at_start_[i]) {
+      start_.x[i] = view_.x[i];
+      t0_[i] = t;
+      len_[i] = new_len_[i];
+      r0_.dv[i] = eval_.dv[i]; r0_.drho[i] = eval_.drho[i]; r0_.du[i] = eval_.du[i];
+      r0_.du_viscous[i] = eval_.du_viscous[i]; r0_.du_deviatoric[i] = eval_.du_deviatoric[i]; r0_.dS[i] = eval_.dS[i];
+    }
   return woke;
 }
 
-void BlockIntegrator::markNeeded(const RateEvaluator& ev) {
+size_t BlockIntegrator::markNeeded(const RateEvaluator& ev) {
   const size_t n = active_.size();
+  const size_t active = countMarked(active_);
+  // Marking more particles than needed changes no result (an unneeded particle's state is read
+  // by no sum); when half of them are active, marking all is cheaper than finding the others.
+  if (2 * active >= n) {
+    needed_.assign(n, 1);
+    return active;
+  }
   needed_.assign(n, 0);
-  // Serial: a neighbour of several active particles is marked once, in any order.
+#pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i)
     if (active_[i]) {
-      needed_[i] = 1;
-      ev.forEachNeighbour(i, [&](size_t j) { needed_[j] = 1; });
+      mark(needed_[i]);
+      ev.forEachNeighbour(i, [&](size_t j) { mark(needed_[j]); });
     }
+  return active;
 }
 
 void BlockIntegrator::count(const std::vector<uint8_t>& which, size_t n) {
+  long bins[kMaxBin + 1] = {};
+  int64_t shortest = kTicks;
+#pragma omp parallel for schedule(static) reduction(+ : bins[:kMaxBin + 1]) reduction(min : shortest)
   for (size_t i = 0; i < n; ++i) {
     if (!which[i]) continue;
     int bin = 0;
     while (bin < kMaxBin && (kTicks >> bin) > len_[i]) ++bin;
-    ++steps_per_bin[size_t(bin)];
-    shortest_ = std::min(shortest_, double(len_[i]) * tick_);
+    ++bins[bin];
+    shortest = std::min(shortest, len_[i]);
   }
+  for (int b = 0; b <= kMaxBin; ++b) steps_per_bin[size_t(b)] += bins[b];
+  shortest_ = std::min(shortest_, double(shortest) * tick_);
 }
 
 double BlockIntegrator::beginCycle(Particles& P, RateEvaluator& ev, double dt_max) {
@@ -122,7 +149,8 @@ double BlockIntegrator::beginCycle(Particles& P, RateEvaluator& ev, double dt_ma
   const double L = std::min(dt_max, r0_.dt_limit * double(int64_t(1) << bins));
   tick_ = L / double(kTicks);
   start_ = P;
-  view_ = P;
+  // The view takes the state for the cycle (P is not read again until it gets it back).
+  std::swap(view_, P);
   r1_ = r0_;
   t0_.assign(n, 0);
   len_.assign(n, kTicks);
@@ -152,21 +180,30 @@ void BlockIntegrator::limitByNeighbours(const RateEvaluator& ev) {
   }
 }
 
-int64_t BlockIntegrator::nextStage() {
+int64_t BlockIntegrator::nextStage(const RateEvaluator& ev, bool& moved) {
   const size_t n = len_.size();
   int64_t t = kTicks;
+#pragma omp parallel for schedule(static) reduction(min : t)
   for (size_t i = 0; i < n; ++i) t = std::min(t, t0_[i] + (past_mid_[i] ? len_[i] : len_[i] / 2));
-#pragma omp parallel for schedule(static)
+  // One pass: who is at a stage, every particle's motion to t inside the domain, and whether the
+  // neighbour list still covers them.
+  const SolverConfig& cfg = ev.config();
+  bool far = false;
+#pragma omp parallel for schedule(static) reduction(|| : far)
   for (size_t i = 0; i < n; ++i) {
     at_mid_[i] = !past_mid_[i] && t == t0_[i] + len_[i] / 2;
     at_start_[i] = past_mid_[i] && t == t0_[i] + len_[i];
     active_[i] = at_mid_[i] || at_start_[i];
     predictMotion(i, t);
+    Integrator::applyBoundaries(view_, i, cfg);
+    if (ev.movedFar(view_, i)) far = true;
   }
+  moved = far;
   return t;
 }
 
 void BlockIntegrator::acceptStarts() {
+#pragma omp parallel for schedule(static)
   for (size_t i = 0; i < at_start_.size(); ++i)
     if (at_start_[i]) {
       start_.v[i] = view_.v[i]; start_.rho[i] = view_.rho[i]; start_.u[i] = view_.u[i];
@@ -177,6 +214,7 @@ void BlockIntegrator::acceptStarts() {
 }
 
 void BlockIntegrator::acceptMidpoints() {
+#pragma omp parallel for schedule(static)
   for (size_t i = 0; i < at_mid_.size(); ++i)
     if (at_mid_[i]) {
       r1_.dv[i] = eval_.dv[i]; r1_.drho[i] = eval_.drho[i]; r1_.du[i] = eval_.du[i];
@@ -189,12 +227,11 @@ void BlockIntegrator::acceptMidpoints() {
 void BlockIntegrator::wakeUp(int64_t t, RateEvaluator& ev, const std::vector<Material>& mats) {
   // The woken particles start a step here, from their predicted state, with its rates.
   const size_t n = len_.size();
-  markNeeded(ev);
+  particle_evaluations += double(markNeeded(ev));
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i)
     if (needed_[i] && !at_start_[i] && !at_mid_[i]) predictState(i, t, mats);
   ev.evaluate(view_, eval_, active_, needed_);
-  for (size_t i = 0; i < n; ++i) particle_evaluations += active_[i];
   std::swap(at_start_, active_);
   acceptStarts();
   std::fill(at_mid_.begin(), at_mid_.end(), 0);
@@ -209,8 +246,8 @@ double BlockIntegrator::cycle(Particles& P, RateEvaluator& ev, double dt_max) {
   const double L = beginCycle(P, ev, dt_max);
   // ---- the stages, in time order ----
   for (;;) {
-    const int64_t t = nextStage();
-    Integrator::applyBoundaries(view_, ev.config());
+    bool moved = false;
+    const int64_t t = nextStage(ev, moved);
     if (t == kTicks) {  // the cycle's end: every particle at the end of its step
 #pragma omp parallel for schedule(static)
       for (size_t i = 0; i < n; ++i) predictState(i, t, mats);
@@ -218,22 +255,19 @@ double BlockIntegrator::cycle(Particles& P, RateEvaluator& ev, double dt_max) {
     }
     // Only the active particles and their neighbours need their state now (the others' views
     // are brought up to date when they are needed).
-    ev.updateNeighbours(view_);
-    markNeeded(ev);
+    ev.updateNeighbours(view_, moved);
+    particle_evaluations += double(markNeeded(ev));
 #pragma omp parallel for schedule(static)
     for (size_t i = 0; i < n; ++i)
       if (needed_[i]) predictState(i, t, mats);
     ev.evaluate(view_, eval_, active_, needed_);
-    double active = 0;
-    for (size_t i = 0; i < n; ++i) active += active_[i];
-    particle_evaluations += active;
     acceptMidpoints();
     if (on_step_ends) on_step_ends(double(t) * tick_, view_, r1_, at_start_);
     acceptStarts();
     count(at_start_, n);
     if (startSteps(t, ev)) wakeUp(t, ev, mats);
   }
-  P = view_;
+  std::swap(P, view_);
   // The corrector rates of every particle's last step: its diagnostics (probes, peaks).
   r1_.dt_limit = L;
   return L;

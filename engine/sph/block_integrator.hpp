@@ -15,8 +15,9 @@
 /// predicted state becomes its state) and it starts a short one, so that a shock entering a
 /// quiet region meets particles that step as fast as it. At the end of a cycle every particle is
 /// synchronised again: the energy budget, the diagnostics and the checkpoints happen there.
-/// Deterministic: the stages, the bins and the wake-ups follow from the state alone, and every
-/// loop is a gather or a serial pass in particle order.
+/// Deterministic: the stages, the bins and the wake-ups follow from the state alone; every loop
+/// is a gather, an exact reduction (min, or, integer sums) or sets marks 0 -> 1 from several
+/// threads (a set: the same in any order), so any thread count gives the same run.
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -59,6 +60,7 @@ class BlockIntegrator {
   std::vector<int64_t> len_; ///< length of its step [ticks]
   std::vector<uint8_t> active_, at_mid_, at_start_, needed_;
   std::vector<uint8_t> past_mid_;  ///< its midpoint stage is done
+  std::vector<int64_t> new_len_;   ///< startSteps: the starters' new steps [ticks]
   double tick_ = 0.0;        ///< L / 2^(kMaxBin + 1) [s]
   double shortest_ = 0.0;
 
@@ -66,8 +68,9 @@ class BlockIntegrator {
   /// and velocity, and its density, energies and stress (with the yield return).
   void predictMotion(size_t i, int64_t t);
   void predictState(size_t i, int64_t t, const std::vector<Material>& mats);
-  /// needed_: the active particles and their neighbours.
-  void markNeeded(const RateEvaluator& ev);
+  /// needed_: the active particles and their neighbours (or more: all, when most are active).
+  /// Returns how many are active.
+  size_t markNeeded(const RateEvaluator& ev);
   /// The step (ticks) of a particle starting at tick t with stable step dt: a power of two,
   /// at most `limit`, dividing t (aligned), within the cycle.
   int64_t stepFor(double dt, int64_t t, int64_t limit) const;
@@ -82,8 +85,9 @@ class BlockIntegrator {
   double beginCycle(Particles& P, RateEvaluator& ev, double dt_max);
   /// No particle's step more than 4x its neighbours' (Saitoh and Makino 2009).
   void limitByNeighbours(const RateEvaluator& ev);
-  /// The next stage time (ticks): marks who is at a midpoint or a step start, predicts motion.
-  int64_t nextStage();
+  /// The next stage time (ticks): marks who is at a midpoint or a step start, predicts motion
+  /// (inside the domain's boundaries); `moved`: some particle has left the neighbour list's skin.
+  int64_t nextStage(const RateEvaluator& ev, bool& moved);
   /// The particles at a midpoint keep its rates; those at a step start begin the next step.
   void acceptMidpoints();
   void acceptStarts();

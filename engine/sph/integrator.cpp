@@ -44,23 +44,27 @@ void Integrator::applyYield(Particles& P, const std::vector<Material>& mats) {
   }
 }
 
-void Integrator::applyBoundaries(Particles& P, const SolverConfig& cfg) {
+void Integrator::applyBoundaries(Particles& P, size_t i, const SolverConfig& cfg) {
   for (const GhostRule& g : cfg.ghosts) {
     const int a = g.axis;
-    const size_t n = P.size();
-    for (size_t i = 0; i < n; ++i) {
-      double& q = P.x[i][a];
-      if (g.kind == GhostRule::Mirror) {
-        if (q < g.lo) { q = 2.0 * g.lo - q; P.v[i][a] = -P.v[i][a]; }
-      } else if (g.kind == GhostRule::MirrorUpper) {
-        if (q > g.hi) { q = 2.0 * g.hi - q; P.v[i][a] = -P.v[i][a]; }
-      } else {
-        const double L = g.hi - g.lo;
-        if (q < g.lo) q += L;
-        else if (q >= g.hi) q -= L;
-      }
+    double& q = P.x[i][a];
+    if (g.kind == GhostRule::Mirror) {
+      if (q < g.lo) { q = 2.0 * g.lo - q; P.v[i][a] = -P.v[i][a]; }
+    } else if (g.kind == GhostRule::MirrorUpper) {
+      if (q > g.hi) { q = 2.0 * g.hi - q; P.v[i][a] = -P.v[i][a]; }
+    } else {
+      const double L = g.hi - g.lo;
+      if (q < g.lo) q += L;
+      else if (q >= g.hi) q -= L;
     }
   }
+}
+
+void Integrator::applyBoundaries(Particles& P, const SolverConfig& cfg) {
+  if (cfg.ghosts.empty()) return;
+  const size_t n = P.size();
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) applyBoundaries(P, i, cfg);
 }
 
 double Integrator::step(Particles& P, RateEvaluator& ev, double dt_max) {

@@ -17,6 +17,8 @@ class Integrator {
   static void applyYield(Particles& P, const std::vector<Material>& mats);
   /// Keep particles on the physical side of mirror planes and inside periodic intervals.
   static void applyBoundaries(Particles& P, const SolverConfig& cfg);
+  /// The same for particle i alone.
+  static void applyBoundaries(Particles& P, size_t i, const SolverConfig& cfg);
 
  private:
   Particles half_;

@@ -19,10 +19,11 @@ NeighbourData RateEvaluator::ghostData(const Ghost& g) const {
 
 bool RateEvaluator::needsRebuild(const Particles& P) const {
   if (x_ref_.size() != P.size()) return true;
-  const double lim2 = std::pow(0.5 * kSkin * cfg_.h, 2);
+  bool moved = false;
+#pragma omp parallel for schedule(static) reduction(|| : moved)
   for (size_t i = 0; i < P.size(); ++i)
-    if ((P.x[i] - x_ref_[i]).squaredNorm() > lim2) return true;
-  return false;
+    if ((P.x[i] - x_ref_[i]).squaredNorm() > moved_lim2_) moved = true;
+  return moved;
 }
 
 void RateEvaluator::rebuild(const Particles& P) {
@@ -104,6 +105,7 @@ void RateEvaluator::rebuild(const Particles& P) {
   list_start_.assign(real_slots_.size() + 1, 0);
   for (size_t r = 0; r < lists.size(); ++r) list_start_[r + 1] = list_start_[r] + uint32_t(lists[r].size());
   list_.resize(list_start_.back());
+#pragma omp parallel for schedule(static)
   for (size_t r = 0; r < lists.size(); ++r) std::copy(lists[r].begin(), lists[r].end(), list_.begin() + list_start_[r]);
 }
 

@@ -11,7 +11,8 @@
 namespace crater {
 
 RateEvaluator::RateEvaluator(SolverConfig cfg, std::vector<Material> materials)
-    : cfg_(std::move(cfg)), materials_(std::move(materials)), kernel_(cfg_.h, cfg_.support, cfg_.dim()) {}
+    : cfg_(std::move(cfg)), materials_(std::move(materials)), kernel_(cfg_.h, cfg_.support, cfg_.dim()),
+      moved_lim2_(std::pow(0.5 * kSkin * cfg_.h, 2)) {}
 
 double RateEvaluator::sphMass(const Particles& P, size_t i) const {
   if (cfg_.geometry == Geometry::RZ) return P.mass[i] / (2.0 * M_PI * std::max(P.x[i].x(), cfg_.axisRadius()));
@@ -92,7 +93,7 @@ void RateEvaluator::evaluateSome(const Particles& P, Rates& out, const std::vect
   out.resize(n);
   neighbours_.resize(n, 0);
   packNeighbourData(P, needed);
-  if (needsRebuild(P)) rebuild(P);
+  if (!needed && needsRebuild(P)) rebuild(P);  // with `needed` the caller has updated the list
   // The packed copy in the list's sorted order, ghosts refreshed from their sources: only the
   // needed ones (individual steps: the active particles' neighbours), which are all the pair
   // loop reads.

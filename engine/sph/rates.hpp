@@ -41,12 +41,22 @@ class RateEvaluator {
   /// The rates of the particles with active[i] != 0 only (individual time steps); the others'
   /// entries of `out` are left as they were. Only the `needed` particles' states enter the sums:
   /// the active ones and every neighbour of theirs (updateNeighbours first, then
-  /// forEachNeighbour, gives them).
+  /// forEachNeighbour, gives them). The list is not checked again: P's positions must be those
+  /// updateNeighbours saw.
   void evaluate(const Particles& P, Rates& out, const std::vector<uint8_t>& active,
                 const std::vector<uint8_t>& needed);
   /// Rebuild the neighbour list if some particle has moved more than half the skin.
   void updateNeighbours(const Particles& P) {
     if (needsRebuild(P)) rebuild(P);
+  }
+  /// The same, told whether some particle has moved (movedFar of each, found by the caller in a
+  /// pass of its own).
+  void updateNeighbours(const Particles& P, bool moved) {
+    if (moved || x_ref_.size() != P.size()) rebuild(P);
+  }
+  /// Particle i has moved more than half the skin since the last rebuild.
+  bool movedFar(const Particles& P, size_t i) const {
+    return x_ref_.size() != P.size() || (P.x[i] - x_ref_[i]).squaredNorm() > moved_lim2_;
   }
   /// f(j) for every neighbour-list candidate j of particle i (real indices; a ghost stands for
   /// its source), as of the last evaluation.
@@ -98,6 +108,7 @@ class RateEvaluator {
   std::vector<uint32_t> list_start_, list_;  ///< per real slot (sorted order): candidate slots
   std::vector<uint32_t> row_of_;       ///< real index -> its row of list_start_
   std::vector<Vec3> x_ref_;            ///< positions at the last rebuild
+  double moved_lim2_ = 0.0;            ///< (half the skin)^2
   std::vector<int> neighbours_;
   long rebuilds_ = 0;
   bool needsRebuild(const Particles& P) const;
