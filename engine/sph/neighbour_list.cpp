@@ -8,6 +8,18 @@
 
 namespace crater {
 
+namespace {
+/// The rows laid end to end in row order (flat), row r at flat[start[r] .. start[r + 1]).
+void flatten(const std::vector<std::vector<uint32_t>>& rows, std::vector<uint32_t>& start,
+             std::vector<uint32_t>& flat) {
+  start.assign(rows.size() + 1, 0);
+  for (size_t r = 0; r < rows.size(); ++r) start[r + 1] = start[r] + uint32_t(rows[r].size());
+  flat.resize(start.back());
+#pragma omp parallel for schedule(static)
+  for (size_t r = 0; r < rows.size(); ++r) std::copy(rows[r].begin(), rows[r].end(), flat.begin() + start[r]);
+}
+}  // namespace
+
 NeighbourData RateEvaluator::ghostData(const Ghost& g) const {
   NeighbourData m = data_[g.src];
   if (g.flip_x) { m.x = -m.x; m.vx = -m.vx; m.T[3] = -m.T[3]; m.T[4] = -m.T[4]; }
@@ -102,11 +114,7 @@ void RateEvaluator::rebuild(const Particles& P) {
   }
   row_of_.assign(n, 0);
   for (size_t r = 0; r < real_slots_.size(); ++r) row_of_[packed_src_[real_slots_[r]]] = uint32_t(r);
-  list_start_.assign(real_slots_.size() + 1, 0);
-  for (size_t r = 0; r < lists.size(); ++r) list_start_[r + 1] = list_start_[r] + uint32_t(lists[r].size());
-  list_.resize(list_start_.back());
-#pragma omp parallel for schedule(static)
-  for (size_t r = 0; r < lists.size(); ++r) std::copy(lists[r].begin(), lists[r].end(), list_.begin() + list_start_[r]);
+  flatten(lists, list_start_, list_);
 }
 
 }  // namespace crater
