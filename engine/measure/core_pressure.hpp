@@ -21,11 +21,13 @@ class CorePressure {
  public:
   explicit CorePressure(double r_p = 0.005) : r_p_(r_p) {}
   void start() { *this = CorePressure(r_p_); }
-  /// Particles' states at time t; `only` (when given) marks the particles to look at.
+  /// Particles' states at time t; `only` (when given) lists the particles to look at.
   void afterStep(double t, const Particles& P, const std::vector<Material>& mats,
-                 const std::vector<uint8_t>* only = nullptr) {
-    for (size_t i = 0; i < P.size(); ++i) {
-      if ((only && !(*only)[i]) || !movingTarget(P, i) || P.x[i].squaredNorm() > r_p_ * r_p_) continue;
+                 const std::vector<uint32_t>* only = nullptr) {
+    const size_t count = only ? only->size() : P.size();
+    for (size_t q = 0; q < count; ++q) {
+      const size_t i = only ? (*only)[q] : q;
+      if (!movingTarget(P, i) || P.x[i].squaredNorm() > r_p_ * r_p_) continue;
       seen_ = 1;
       const double p = mats[P.material[i]].pressure(P.rho[i]);
       if (p > peak_) {

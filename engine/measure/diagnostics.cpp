@@ -43,7 +43,7 @@ void ImpactDiagnostics::afterStep(double t, const Particles& P, const Rates& r, 
 }
 
 void ImpactDiagnostics::afterParticleSteps(double t, const Particles& P, const Rates& r, const RateEvaluator& ev,
-                                           const std::vector<uint8_t>& finished) {
+                                           const std::vector<uint32_t>& finished) {
   if (!enabled_) return;
   peak_acceleration_.afterStep(P, r, &finished);
   core_.afterStep(t, P, ev.materials(), &finished);

@@ -37,12 +37,12 @@ class ImpactDiagnostics {
   void start(const Particles& P, const RateEvaluator& ev);
   /// After a step to time t with the step's (corrector) rates.
   void afterStep(double t, const Particles& P, const Rates& r, const RateEvaluator& ev);
-  /// Individual time steps: the particles marked in `finished` are at the end of one of their
+  /// Individual time steps: the particles listed in `finished` are at the end of one of their
   /// own steps at time t (with that step's corrector rates), between two synchronised times.
   /// Their peaks (acceleration, pressure change, core pressure) see them there, so a peak is
   /// sampled at each particle's own steps as with global steps, not only at the cycle's end.
   void afterParticleSteps(double t, const Particles& P, const Rates& r, const RateEvaluator& ev,
-                          const std::vector<uint8_t>& finished);
+                          const std::vector<uint32_t>& finished);
   /// The summary (the fits need the crater's rim radius).
   DiagnosticsResult finish(const CraterMetrics& crater) const;
   /// probes.csv, peak_acceleration.csv and attenuation.csv.

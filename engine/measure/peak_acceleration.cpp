@@ -4,12 +4,14 @@
 
 namespace crater {
 
-void PeakAcceleration::afterStep(const Particles& P, const Rates& r, const std::vector<uint8_t>* only) {
+void PeakAcceleration::afterStep(const Particles& P, const Rates& r, const std::vector<uint32_t>* only) {
   const size_t n = std::min(P.size(), peak_az_.size());
+  const size_t count = only ? only->size() : n;
   // Per-particle maxima: independent, so the same in any thread order.
 #pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < n; ++i) {
-    if ((only && !(*only)[i]) || !movingTarget(P, i)) continue;
+  for (size_t q = 0; q < count; ++q) {
+    const size_t i = only ? (*only)[q] : q;
+    if (i >= n || !movingTarget(P, i)) continue;
     const double az = r.dv[i].z();
     if (std::abs(az) > std::abs(peak_az_[i])) peak_az_[i] = az;
   }

@@ -24,8 +24,8 @@ struct PeakAccelerationResult {
 class PeakAcceleration {
  public:
   void start(size_t n) { peak_az_.assign(n, 0.0); }
-  /// `only` (when given) marks the particles to look at.
-  void afterStep(const Particles& P, const Rates& r, const std::vector<uint8_t>* only = nullptr);
+  /// `only` (when given) lists the particles to look at.
+  void afterStep(const Particles& P, const Rates& r, const std::vector<uint32_t>* only = nullptr);
   /// `h`: lattice spacing; `fit_limit`: the largest distance in the fit [m].
   PeakAccelerationResult finish(const CraterMetrics& crater, const StrikeState& strike, double h,
                                 double fit_limit) const;

@@ -81,14 +81,17 @@ void ShockAttenuation::afterStep(double t, const Particles& P, const std::vector
 }
 
 void ShockAttenuation::updatePeaks(const Particles& P, const std::vector<Material>& mats, const StrikeState& strike,
-                                   const std::vector<uint8_t>* only) {
+                                   const std::vector<uint32_t>* only) {
   const size_t n = std::min(P.size(), peak_dp_.size());
+  const size_t count = only ? only->size() : n;
   // One equation-of-state call per particle (below run-to-run noise: docs/performance.md); with
-  // individual steps the marked subset is most of the sand at some stages, so it is shared too.
+  // individual steps the listed subset is most of the sand at some stages, so it is shared too.
 #pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < n; ++i)
-    if ((!only || (*only)[i]) && movingTarget(P, i))
+  for (size_t q = 0; q < count; ++q) {
+    const size_t i = only ? (*only)[q] : q;
+    if (i < n && movingTarget(P, i))
       peak_dp_[i] = std::max(peak_dp_[i], mats[P.material[i]].pressure(P.rho[i]) - strike.p0[i]);
+  }
 }
 
 AttenuationResult ShockAttenuation::attenuation() const {

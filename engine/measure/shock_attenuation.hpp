@@ -39,10 +39,10 @@ class ShockAttenuation {
   void configure(const Scene& s, double P0, double wall);
   void start(size_t n);
   void afterStep(double t, const Particles& P, const std::vector<Material>& mats, const StrikeState& strike);
-  /// Only each marked particle's peak pressure change (individual steps: the particles at the
+  /// Only each listed particle's peak pressure change (individual steps: the particles at the
   /// end of one of their own steps, between synchronised times).
   void updatePeaks(const Particles& P, const std::vector<Material>& mats, const StrikeState& strike,
-                   const std::vector<uint8_t>* only = nullptr);
+                   const std::vector<uint32_t>* only = nullptr);
   AttenuationResult attenuation() const;
   /// `fit_limit`: the largest distance in the envelope's fit [m].
   PeakPressureResult peakPressure(const StrikeState& strike, double fit_limit) const;

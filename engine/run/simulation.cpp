@@ -138,7 +138,7 @@ double Simulation::step(double dt_max) {
   if (individual) {
     // The peaks see each particle at its own steps' ends, as global steps do (diagnostics.hpp).
     const double t0 = t_;
-    block_.on_step_ends = [this, t0](double dt, const Particles& P, const Rates& r, const std::vector<uint8_t>& finished) {
+    block_.on_step_ends = [this, t0](double dt, const Particles& P, const Rates& r, const std::vector<uint32_t>& finished) {
       diag_.afterParticleSteps(t0 + dt, P, r, ev_, finished);
     };
   }

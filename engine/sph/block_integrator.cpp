@@ -9,20 +9,22 @@ namespace crater {
 
 namespace {
 constexpr int64_t kTicks = int64_t(1) << (BlockIntegrator::kMaxBin + 1);  ///< ticks per cycle
-
-/// How many entries are marked (an integer sum: the same in any order).
-size_t countMarked(const std::vector<uint8_t>& v) {
-  size_t c = 0;
-#pragma omp parallel for schedule(static) reduction(+ : c)
-  for (size_t i = 0; i < v.size(); ++i) c += v[i];
-  return c;
-}
+/// A bound of a particle's motion is trusted up to this fraction of half the skin: the margin
+/// covers the bound's round-off, so that a particle under it cannot have left the list.
+constexpr double kBoundMargin = 0.9;
 
 /// Set a mark shared between threads: only ever 0 -> 1, so the marks do not depend on the
 /// order the threads write them in.
 inline void mark(uint8_t& flag) {
 #pragma omp atomic write
   flag = 1;
+}
+
+/// The marked entries' indices, in index order.
+void collect(const std::vector<uint8_t>& marks, std::vector<uint32_t>& list) {
+  list.clear();
+  for (size_t i = 0; i < marks.size(); ++i)
+    if (marks[i]) list.push_back(uint32_t(i));
 }
 }  // namespace
 
@@ -34,17 +36,19 @@ int64_t BlockIntegrator::stepFor(double dt, int64_t t, int64_t limit) const {
   return std::max<int64_t>(std::min(len, align), 2);
 }
 
-void BlockIntegrator::predictMotion(size_t i, int64_t t) {
+void BlockIntegrator::predictMotion(size_t i, int64_t t, const SolverConfig& cfg) {
   // The midpoint scheme's stages (integrator.cpp): to the midpoint with the rates at the step
   // start and the start velocity; beyond it with the midpoint rates and the midpoint velocity.
   const Particles& S = start_;
-  if (S.fixed[i]) return;
-  const int64_t k = t - t0_[i], half = len_[i] / 2;
-  const double d = double(k) * tick_;
-  const bool early = k <= half;
-  const Vec3 v_pos = early ? S.v[i] : Vec3(S.v[i] + (double(half) * tick_) * r0_.dv[i]);
-  view_.x[i] = S.x[i] + d * v_pos;
-  view_.v[i] = S.v[i] + d * (early ? r0_ : r1_).dv[i];
+  if (!S.fixed[i]) {
+    const int64_t k = t - t0_[i], half = len_[i] / 2;
+    const double d = double(k) * tick_;
+    const bool early = k <= half;
+    const Vec3 v_pos = early ? S.v[i] : Vec3(S.v[i] + (double(half) * tick_) * r0_.dv[i]);
+    view_.x[i] = S.x[i] + d * v_pos;
+    view_.v[i] = S.v[i] + d * (early ? r0_ : r1_).dv[i];
+  }
+  Integrator::applyBoundaries(view_, i, cfg);
 }
 
 void BlockIntegrator::predictState(size_t i, int64_t t, const std::vector<Material>& mats) {
@@ -61,18 +65,53 @@ void BlockIntegrator::predictState(size_t i, int64_t t, const std::vector<Materi
   St = 0.5 * (St + St.transpose());
   St -= (St.trace() / 3.0) * Mat3::Identity();
   const Material& m = mats[V.material[i]];
-  radialReturn(St, m.yieldStrength(m.pressure(V.rho[i])));
+  const double p = m.pressure(V.rho[i]);
+  pressure_[i] = p;  // the evaluation's equation of state takes it from here
+  radialReturn(St, m.yieldStrength(p));
   V.S[i] = St;
 }
 
-bool BlockIntegrator::startSteps(int64_t t, const RateEvaluator& ev) {
-  const size_t n = start_.size();
-  new_len_.resize(n);
-  std::fill(active_.begin(), active_.end(), 0);
+void BlockIntegrator::boundMotion(size_t i, const RateEvaluator& ev) {
+  // Over its step the particle is at x0 + d v, d at most the step, v its start velocity or its
+  // late half's (predictMotion). A mirror image is no farther from the reference (which is
+  // inside the domain); a periodic wrap is, so a particle that may cross a periodic face is
+  // checked too.
+  const Particles& S = start_;
+  double reach = 0.0;
+  if (!S.fixed[i]) {
+    const double half = double(len_[i] / 2) * tick_;
+    reach = double(len_[i]) * tick_ * std::max(S.v[i].norm(), (S.v[i] + half * r0_.dv[i]).norm());
+  }
+  bool may = !ev.listBuilt(S.size()) ||
+             ev.distanceFromReference(i, S.x[i]) + reach > kBoundMargin * ev.halfSkin();
+  for (const GhostRule& g : ev.config().ghosts) {
+    const double q = S.x[i][g.axis];
+    if (g.kind == GhostRule::Periodic && (q - reach <= g.lo || q + reach >= g.hi)) may = true;
+  }
+  may_leave_[i] = may;
+}
+
+bool BlockIntegrator::movedFar(int64_t t, const RateEvaluator& ev) {
+  const size_t n = len_.size();
+  if (!ev.listBuilt(n)) return true;
+  const SolverConfig& cfg = ev.config();
+  bool far = false;
+#pragma omp parallel for schedule(static) reduction(|| : far)
+  for (size_t i = 0; i < n; ++i) {
+    if (!may_leave_[i]) continue;
+    predictMotion(i, t, cfg);
+    if (ev.movedFar(view_, i)) far = true;
+  }
+  return far;
+}
+
+bool BlockIntegrator::startSteps(int64_t t, const std::vector<uint32_t>& starters, const RateEvaluator& ev,
+                                 bool wake) {
+  new_len_.resize(len_.size());
   bool woke = false;
 #pragma omp parallel for schedule(static) reduction(|| : woke)
-  for (size_t i = 0; i < n; ++i) {
-    if (!at_start_[i]) continue;
+  for (size_t q = 0; q < starters.size(); ++q) {
+    const size_t i = starters[q];
     // Its own stable step, at most 4 times its neighbours' (their steps before this time: the
     // choice depends on no order).
     int64_t limit = kTicks;
@@ -80,55 +119,56 @@ bool BlockIntegrator::startSteps(int64_t t, const RateEvaluator& ev) {
     const int64_t len = stepFor(eval_.dt[i], t, limit);
     new_len_[i] = len;
     // Wake-up: a neighbour in the middle of a step more than 4 times longer cuts it here (from
-    // the starters' side: only their neighbours can be woken; the mark is idempotent).
+    // the starters' side: only their neighbours can be woken; the mark is idempotent). No step
+    // is longer than the cycle.
+    if (!wake || 4 * len >= kTicks) continue;
     ev.forEachNeighbour(i, [&](size_t j) {
       if (!at_start_[j] && !at_mid_[j] && len_[j] > 4 * len) {
-        mark(active_[j]);
+        mark(woken_[j]);
         woke = true;
       }
     });
   }
 #pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < n; ++i)
-    if (at_start_[i]) {
-      start_.x[i] = view_.x[i];
-      t0_[i] = t;
-      len_[i] = new_len_[i];
-      r0_.dv[i] = eval_.dv[i]; r0_.drho[i] = eval_.drho[i]; r0_.du[i] = eval_.du[i];
-      r0_.du_viscous[i] = eval_.du_viscous[i]; r0_.du_deviatoric[i] = eval_.du_deviatoric[i]; r0_.dS[i] = eval_.dS[i];
-    }
+  for (size_t q = 0; q < starters.size(); ++q) {
+    const size_t i = starters[q];
+    start_.x[i] = view_.x[i];
+    t0_[i] = t;
+    len_[i] = new_len_[i];
+    next_[i] = t + len_[i] / 2;
+    r0_.dv[i] = eval_.dv[i]; r0_.drho[i] = eval_.drho[i]; r0_.du[i] = eval_.du[i];
+    r0_.du_viscous[i] = eval_.du_viscous[i]; r0_.du_deviatoric[i] = eval_.du_deviatoric[i]; r0_.dS[i] = eval_.dS[i];
+    boundMotion(i, ev);
+  }
+  if (woke) collect(woken_, woken_list_);
   return woke;
 }
 
-size_t BlockIntegrator::markNeeded(const RateEvaluator& ev) {
-  const size_t n = active_.size();
-  const size_t active = countMarked(active_);
+const std::vector<uint32_t>* BlockIntegrator::markNeeded(const std::vector<uint32_t>& which,
+                                                         const RateEvaluator& ev) {
   // Marking more particles than needed changes no result (an unneeded particle's state is read
-  // by no sum); when half of them are active, marking all is cheaper than finding the others.
-  if (2 * active >= n) {
-    needed_.assign(n, 1);
-    return active;
-  }
-  needed_.assign(n, 0);
+  // by no sum); when half of them are active, taking all is cheaper than finding the others.
+  if (2 * which.size() >= len_.size()) return nullptr;
 #pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < n; ++i)
-    if (active_[i]) {
-      mark(needed_[i]);
-      ev.forEachNeighbour(i, [&](size_t j) { mark(needed_[j]); });
-    }
-  return active;
+  for (size_t q = 0; q < which.size(); ++q) {
+    const size_t i = which[q];
+    mark(needed_[i]);
+    ev.forEachNeighbour(i, [&](size_t j) { mark(needed_[j]); });
+  }
+  collect(needed_, needed_list_);
+  return &needed_list_;
 }
 
-void BlockIntegrator::count(const std::vector<uint8_t>& which, size_t n) {
+void BlockIntegrator::count(const std::vector<uint32_t>& which) {
   long bins[kMaxBin + 1] = {};
   int64_t shortest = kTicks;
 #pragma omp parallel for schedule(static) reduction(+ : bins[:kMaxBin + 1]) reduction(min : shortest)
-  for (size_t i = 0; i < n; ++i) {
-    if (!which[i]) continue;
+  for (size_t q = 0; q < which.size(); ++q) {
+    const int64_t len = len_[which[q]];
     int bin = 0;
-    while (bin < kMaxBin && (kTicks >> bin) > len_[i]) ++bin;
+    while (bin < kMaxBin && (kTicks >> bin) > len) ++bin;
     ++bins[bin];
-    shortest = std::min(shortest, len_[i]);
+    shortest = std::min(shortest, len);
   }
   for (int b = 0; b <= kMaxBin; ++b) steps_per_bin[size_t(b)] += bins[b];
   shortest_ = std::min(shortest_, double(shortest) * tick_);
@@ -156,12 +196,25 @@ double BlockIntegrator::beginCycle(Particles& P, RateEvaluator& ev, double dt_ma
   len_.assign(n, kTicks);
   for (size_t i = 0; i < n; ++i) len_[i] = stepFor(r0_.dt[i], 0, kTicks);
   limitByNeighbours(ev);
+  next_.resize(n);
+  for (size_t i = 0; i < n; ++i) next_[i] = len_[i] / 2;
   shortest_ = L;
-  at_start_.assign(n, 1);
-  count(at_start_, n);
-  active_.assign(n, 0);
+  if (everyone_.size() != n) {
+    everyone_.resize(n);
+    for (size_t i = 0; i < n; ++i) everyone_[i] = uint32_t(i);
+  }
+  count(everyone_);
   at_mid_.assign(n, 0);
+  at_start_.assign(n, 0);
+  needed_.assign(n, 0);
+  woken_.assign(n, 0);
   past_mid_.assign(n, 0);
+  may_leave_.resize(n);
+  pressure_.resize(n);
+  needed_list_.clear();
+  woken_list_.clear();
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) boundMotion(i, ev);
   return L;
 }
 
@@ -180,92 +233,128 @@ void BlockIntegrator::limitByNeighbours(const RateEvaluator& ev) {
   }
 }
 
-int64_t BlockIntegrator::nextStage(const RateEvaluator& ev, bool& moved) {
+int64_t BlockIntegrator::nextStage() {
   const size_t n = len_.size();
   int64_t t = kTicks;
 #pragma omp parallel for schedule(static) reduction(min : t)
-  for (size_t i = 0; i < n; ++i) t = std::min(t, t0_[i] + (past_mid_[i] ? len_[i] : len_[i] / 2));
-  // One pass: who is at a stage, every particle's motion to t inside the domain, and whether the
-  // neighbour list still covers them.
-  const SolverConfig& cfg = ev.config();
-  bool far = false;
-#pragma omp parallel for schedule(static) reduction(|| : far)
+  for (size_t i = 0; i < n; ++i) t = std::min(t, next_[i]);
+  mids_.clear();
+  starts_.clear();
+  active_.clear();
+  if (t == kTicks) return t;
   for (size_t i = 0; i < n; ++i) {
-    at_mid_[i] = !past_mid_[i] && t == t0_[i] + len_[i] / 2;
-    at_start_[i] = past_mid_[i] && t == t0_[i] + len_[i];
-    active_[i] = at_mid_[i] || at_start_[i];
-    predictMotion(i, t);
-    Integrator::applyBoundaries(view_, i, cfg);
-    if (ev.movedFar(view_, i)) far = true;
+    if (next_[i] != t) continue;
+    active_.push_back(uint32_t(i));
+    if (past_mid_[i]) {
+      at_start_[i] = 1;
+      starts_.push_back(uint32_t(i));
+    } else {
+      at_mid_[i] = 1;
+      mids_.push_back(uint32_t(i));
+    }
   }
-  moved = far;
   return t;
 }
 
-void BlockIntegrator::acceptStarts() {
+void BlockIntegrator::acceptStarts(const std::vector<uint32_t>& starters) {
 #pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < at_start_.size(); ++i)
-    if (at_start_[i]) {
-      start_.v[i] = view_.v[i]; start_.rho[i] = view_.rho[i]; start_.u[i] = view_.u[i];
-      start_.u_viscous[i] = view_.u_viscous[i]; start_.u_deviatoric[i] = view_.u_deviatoric[i];
-      start_.S[i] = view_.S[i];
-      past_mid_[i] = 0;
-    }
+  for (size_t q = 0; q < starters.size(); ++q) {
+    const size_t i = starters[q];
+    start_.v[i] = view_.v[i]; start_.rho[i] = view_.rho[i]; start_.u[i] = view_.u[i];
+    start_.u_viscous[i] = view_.u_viscous[i]; start_.u_deviatoric[i] = view_.u_deviatoric[i];
+    start_.S[i] = view_.S[i];
+    past_mid_[i] = 0;
+  }
 }
 
 void BlockIntegrator::acceptMidpoints() {
 #pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < at_mid_.size(); ++i)
-    if (at_mid_[i]) {
-      r1_.dv[i] = eval_.dv[i]; r1_.drho[i] = eval_.drho[i]; r1_.du[i] = eval_.du[i];
-      r1_.du_viscous[i] = eval_.du_viscous[i]; r1_.du_deviatoric[i] = eval_.du_deviatoric[i];
-      r1_.dS[i] = eval_.dS[i];
-      past_mid_[i] = 1;
-    }
+  for (size_t q = 0; q < mids_.size(); ++q) {
+    const size_t i = mids_[q];
+    r1_.dv[i] = eval_.dv[i]; r1_.drho[i] = eval_.drho[i]; r1_.du[i] = eval_.du[i];
+    r1_.du_viscous[i] = eval_.du_viscous[i]; r1_.du_deviatoric[i] = eval_.du_deviatoric[i];
+    r1_.dS[i] = eval_.dS[i];
+    past_mid_[i] = 1;
+    next_[i] = t0_[i] + len_[i];
+  }
+}
+
+void BlockIntegrator::clearMarks() {
+  for (uint32_t i : mids_) at_mid_[i] = 0;
+  for (uint32_t i : starts_) at_start_[i] = 0;
+  for (uint32_t i : woken_list_) at_start_[i] = woken_[i] = 0;
+  for (uint32_t i : needed_list_) needed_[i] = 0;
+  woken_list_.clear();
+  needed_list_.clear();
 }
 
 void BlockIntegrator::wakeUp(int64_t t, RateEvaluator& ev, const std::vector<Material>& mats) {
   // The woken particles start a step here, from their predicted state, with its rates.
-  const size_t n = len_.size();
-  particle_evaluations += double(markNeeded(ev));
+  const SolverConfig& cfg = ev.config();
+  for (uint32_t i : needed_list_) needed_[i] = 0;
+  const std::vector<uint32_t>* needed = markNeeded(woken_list_, ev);
+  particle_evaluations += double(woken_list_.size());
+  const size_t count_needed = needed ? needed->size() : len_.size();
 #pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < n; ++i)
-    if (needed_[i] && !at_start_[i] && !at_mid_[i]) predictState(i, t, mats);
-  ev.evaluate(view_, eval_, active_, needed_);
-  std::swap(at_start_, active_);
-  acceptStarts();
-  std::fill(at_mid_.begin(), at_mid_.end(), 0);
-  startSteps(t, ev);  // their steps (a second wake-up waits for their neighbours' next start)
-  count(at_start_, n);
+  for (size_t q = 0; q < count_needed; ++q) {
+    const size_t i = needed ? (*needed)[q] : q;
+    if (at_start_[i] || at_mid_[i]) continue;  // the stage's own particles are where they are
+    predictMotion(i, t, cfg);
+    predictState(i, t, mats);
+  }
+  ev.evaluate(view_, eval_, woken_list_, needed, &pressure_);
+  // Now the woken particles are the ones at a step start.
+  for (uint32_t i : mids_) at_mid_[i] = 0;
+  for (uint32_t i : starts_) at_start_[i] = 0;
+  for (uint32_t i : woken_list_) at_start_[i] = 1;
+  acceptStarts(woken_list_);
+  startSteps(t, woken_list_, ev, false);  // a second wake-up waits for their neighbours' next start
+  count(woken_list_);
 }
 
 double BlockIntegrator::cycle(Particles& P, RateEvaluator& ev, double dt_max) {
   const size_t n = P.size();
   const auto& mats = ev.materials();
+  const SolverConfig& cfg = ev.config();
   // ---- the cycle's start: everyone synchronised, every rate evaluated ----
   const double L = beginCycle(P, ev, dt_max);
   // ---- the stages, in time order ----
   for (;;) {
-    bool moved = false;
-    const int64_t t = nextStage(ev, moved);
+    const int64_t t = nextStage();
     if (t == kTicks) {  // the cycle's end: every particle at the end of its step
 #pragma omp parallel for schedule(static)
-      for (size_t i = 0; i < n; ++i) predictState(i, t, mats);
+      for (size_t i = 0; i < n; ++i) {
+        predictMotion(i, t, cfg);
+        predictState(i, t, mats);
+      }
       break;
+    }
+    if (movedFar(t, ev)) {
+      // The new list from every particle where it is now.
+#pragma omp parallel for schedule(static)
+      for (size_t i = 0; i < n; ++i) predictMotion(i, t, cfg);
+      ev.updateNeighbours(view_, true);
+#pragma omp parallel for schedule(static)
+      for (size_t i = 0; i < n; ++i) boundMotion(i, ev);
     }
     // Only the active particles and their neighbours need their state now (the others' views
     // are brought up to date when they are needed).
-    ev.updateNeighbours(view_, moved);
-    particle_evaluations += double(markNeeded(ev));
+    const std::vector<uint32_t>* needed = markNeeded(active_, ev);
+    particle_evaluations += double(active_.size());
+    const size_t count_needed = needed ? needed->size() : n;
 #pragma omp parallel for schedule(static)
-    for (size_t i = 0; i < n; ++i)
-      if (needed_[i]) predictState(i, t, mats);
-    ev.evaluate(view_, eval_, active_, needed_);
+    for (size_t q = 0; q < count_needed; ++q) {
+      const size_t i = needed ? (*needed)[q] : q;
+      predictMotion(i, t, cfg);
+      predictState(i, t, mats);
+    }
+    ev.evaluate(view_, eval_, active_, needed, &pressure_);
     acceptMidpoints();
-    if (on_step_ends) on_step_ends(double(t) * tick_, view_, r1_, at_start_);
-    acceptStarts();
-    count(at_start_, n);
-    if (startSteps(t, ev)) wakeUp(t, ev, mats);
+    if (on_step_ends) on_step_ends(double(t) * tick_, view_, r1_, starts_);
+    acceptStarts(starts_);
+    count(starts_);
+    if (startSteps(t, starts_, ev, true)) wakeUp(t, ev, mats);
+    clearMarks();
   }
   std::swap(P, view_);
   // The corrector rates of every particle's last step: its diagnostics (probes, peaks).

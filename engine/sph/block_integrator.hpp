@@ -41,9 +41,10 @@ class BlockIntegrator {
   double shortestStep() const { return shortest_; }
 
   /// Called at each stage inside a cycle with the particles that end one of their steps there
-  /// (`finished`), at `dt` after the cycle's start: their state (in `P`, the current view) and
-  /// their step's corrector rates. The cycle's end, where all are synchronised, is not included.
-  std::function<void(double dt, const Particles& P, const Rates& r, const std::vector<uint8_t>& finished)>
+  /// (`finished`, a list), at `dt` after the cycle's start: their state (in `P`, the current
+  /// view) and their step's corrector rates. The cycle's end, where all are synchronised, is not
+  /// included.
+  std::function<void(double dt, const Particles& P, const Rates& r, const std::vector<uint32_t>& finished)>
       on_step_ends;
 
   /// Particle steps taken per bin, over all cycles.
@@ -54,45 +55,60 @@ class BlockIntegrator {
  private:
   // State of the current cycle, per particle.
   Particles start_;          ///< state at the start of its current step
-  Particles view_;           ///< every particle at the current time (the sums' input)
+  Particles view_;           ///< the particles at the current time (the sums' input; see cycle())
   Rates r0_, r1_, eval_;     ///< rates at the step start, at the midpoint; the last evaluation
   std::vector<int64_t> t0_;  ///< start of its step [ticks]
   std::vector<int64_t> len_; ///< length of its step [ticks]
-  std::vector<uint8_t> active_, at_mid_, at_start_, needed_;
+  std::vector<uint8_t> at_mid_, at_start_, needed_;  ///< at the current stage (reset after it)
+  std::vector<uint8_t> woken_;     ///< startSteps: cut by a starting neighbour's shorter step
   std::vector<uint8_t> past_mid_;  ///< its midpoint stage is done
+  std::vector<int64_t> next_;      ///< its next stage: its step's midpoint or end [ticks]
+  /// Its motion over its current step may take it past half the neighbour list's skin: checked
+  /// exactly at every stage (the others cannot have left it; boundMotion).
+  std::vector<uint8_t> may_leave_;
   std::vector<int64_t> new_len_;   ///< startSteps: the starters' new steps [ticks]
+  std::vector<double> pressure_;   ///< the pressure at its predicted density (predictState)
+  // The current stage's particles, in index order.
+  std::vector<uint32_t> mids_, starts_, active_, needed_list_, woken_list_, everyone_;
   double tick_ = 0.0;        ///< L / 2^(kMaxBin + 1) [s]
   double shortest_ = 0.0;
 
   /// Particle i at tick t of its step (its midpoint or end state when t is one): its position
-  /// and velocity, and its density, energies and stress (with the yield return).
-  void predictMotion(size_t i, int64_t t);
+  /// and velocity (inside the domain's boundaries), and its density, energies and stress (with
+  /// the yield return).
+  void predictMotion(size_t i, int64_t t, const SolverConfig& cfg);
   void predictState(size_t i, int64_t t, const std::vector<Material>& mats);
-  /// needed_: the active particles and their neighbours (or more: all, when most are active).
-  /// Returns how many are active.
-  size_t markNeeded(const RateEvaluator& ev);
+  /// may_leave_[i] from a bound of particle i's distance from its neighbour-list reference over
+  /// its current step.
+  void boundMotion(size_t i, const RateEvaluator& ev);
+  /// needed_list_: the listed particles and their neighbours (or all, when most are active).
+  /// Returns needed_list_, or null for all.
+  const std::vector<uint32_t>* markNeeded(const std::vector<uint32_t>& which, const RateEvaluator& ev);
   /// The step (ticks) of a particle starting at tick t with stable step dt: a power of two,
   /// at most `limit`, dividing t (aligned), within the cycle.
   int64_t stepFor(double dt, int64_t t, int64_t limit) const;
-  /// The particles starting a step at tick t (at_start_): their rates are in eval_; choose their
-  /// steps and find the neighbours that step more than 4 times longer. True when some must wake
-  /// (marked in active_).
-  bool startSteps(int64_t t, const RateEvaluator& ev);
-  /// Count the steps the marked particles start (steps_per_bin, shortest_).
-  void count(const std::vector<uint8_t>& which, size_t n);
+  /// The listed particles start a step at tick t (at_start_ marks them): their rates are in
+  /// eval_; choose their steps and, when `wake`, find the neighbours that step more than 4 times
+  /// longer (woken_list_). True when some must wake.
+  bool startSteps(int64_t t, const std::vector<uint32_t>& starters, const RateEvaluator& ev, bool wake);
+  /// Count the steps the listed particles start (steps_per_bin, shortest_).
+  void count(const std::vector<uint32_t>& which);
   /// The cycle's start: every rate at the synchronised state, the cycle length L (returned) and
   /// each particle's step from its own limit and its neighbours'.
   double beginCycle(Particles& P, RateEvaluator& ev, double dt_max);
   /// No particle's step more than 4x its neighbours' (Saitoh and Makino 2009).
   void limitByNeighbours(const RateEvaluator& ev);
-  /// The next stage time (ticks): marks who is at a midpoint or a step start, predicts motion
-  /// (inside the domain's boundaries); `moved`: some particle has left the neighbour list's skin.
-  int64_t nextStage(const RateEvaluator& ev, bool& moved);
+  /// The next stage time (ticks) and who is at it: mids_ and starts_ (and their marks).
+  int64_t nextStage();
+  /// Some particle has left the neighbour list's skin by tick t (exact: those that may have).
+  bool movedFar(int64_t t, const RateEvaluator& ev);
   /// The particles at a midpoint keep its rates; those at a step start begin the next step.
   void acceptMidpoints();
-  void acceptStarts();
+  void acceptStarts(const std::vector<uint32_t>& starters);
   /// Particles woken by a neighbour's shorter step start one here.
   void wakeUp(int64_t t, RateEvaluator& ev, const std::vector<Material>& mats);
+  /// The stage is over: its marks back to 0.
+  void clearMarks();
 };
 
 }  // namespace crater

@@ -19,109 +19,134 @@ double RateEvaluator::sphMass(const Particles& P, size_t i) const {
   return P.mass[i];
 }
 
-void RateEvaluator::computeEos(const Particles& P, EosState& eos, const std::vector<uint8_t>* needed) const {
+void RateEvaluator::eosAt(const Particles& P, size_t i, EosState& eos, const std::vector<double>* pressure) const {
+  const Material& m = materials_[P.material[i]];
+  if (m.kind == MaterialKind::Granular) {
+    const double p = pressure ? (*pressure)[i] : m.granular.pressure(P.rho[i]);
+    const double K = m.granular.bulk_modulus(p, P.rho[i]);
+    eos.p[i] = p;
+    eos.c[i] = std::sqrt(K / P.rho[i]);
+    eos.G[i] = m.granular.shear_to_bulk() * K;
+    // Time-step signal speed: bulk sound speed, floored (it vanishes as P -> 0), docs/model.md 1 and 3.
+    eos.c_signal[i] = std::max(eos.c[i], cfg_.c_floor);
+  } else {
+    eos.p[i] = pressure ? (*pressure)[i] : m.elastic.pressure(P.rho[i]);
+    eos.c[i] = m.elastic.bulk_sound_speed();
+    eos.G[i] = m.elastic.G;
+    // The projectile's elastic (P-wave) speed bounds the step (docs/model.md 1).
+    eos.c_signal[i] = m.elastic.vp();
+  }
+}
+
+void RateEvaluator::computeEos(const Particles& P, EosState& eos) const {
   const size_t n = P.size();
   eos.p.resize(n);
   eos.c.resize(n);
   eos.c_signal.resize(n);
   eos.G.resize(n);
 #pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < n; ++i) {
-    if (needed && !(*needed)[i]) continue;
-    const Material& m = materials_[P.material[i]];
-    if (m.kind == MaterialKind::Granular) {
-      const double p = m.granular.pressure(P.rho[i]);
-      const double K = m.granular.bulk_modulus(p, P.rho[i]);
-      eos.p[i] = p;
-      eos.c[i] = std::sqrt(K / P.rho[i]);
-      eos.G[i] = m.granular.shear_to_bulk() * K;
-      // Time-step signal speed: bulk sound speed, floored (it vanishes as P -> 0), docs/model.md 1 and 3.
-      eos.c_signal[i] = std::max(eos.c[i], cfg_.c_floor);
-    } else {
-      eos.p[i] = m.elastic.pressure(P.rho[i]);
-      eos.c[i] = m.elastic.bulk_sound_speed();
-      eos.G[i] = m.elastic.G;
-      // The projectile's elastic (P-wave) speed bounds the step (docs/model.md 1).
-      eos.c_signal[i] = m.elastic.vp();
-    }
+  for (size_t i = 0; i < n; ++i) eosAt(P, i, eos);
+}
+
+void RateEvaluator::packParticle(const Particles& P, size_t i) {
+  NeighbourData& d = data_[i];
+  d.x = P.x[i].x(); d.y = P.x[i].y(); d.z = P.x[i].z();
+  d.vx = P.v[i].x(); d.vy = P.v[i].y(); d.vz = P.v[i].z();
+  d.rho = P.rho[i];
+  d.m = sphMass(P, i);
+  d.V = d.m / d.rho;
+  d.c = eos_.c[i];
+  d.cs = eos_.c_signal[i];
+  const double ir2 = 1.0 / (d.rho * d.rho);
+  d.pr = eos_.p[i] * ir2;
+  const Mat3& S = P.S[i];
+  d.T[0] = (S(0, 0) - eos_.p[i]) * ir2;
+  d.T[1] = (S(1, 1) - eos_.p[i]) * ir2;
+  d.T[2] = (S(2, 2) - eos_.p[i]) * ir2;
+  d.T[3] = S(0, 1) * ir2;
+  d.T[4] = S(0, 2) * ir2;
+  d.T[5] = S(1, 2) * ir2;
+  if (cfg_.geometry == Geometry::RZ) {
+    // r-z: the pair sums carry r sigma / eta^2 with eta = rho r (see the momentum sum).
+    const double ir = 1.0 / std::max(d.x, cfg_.axisRadius());
+    for (double& t : d.T) t *= ir;
   }
 }
 
-void RateEvaluator::packNeighbourData(const Particles& P, const std::vector<uint8_t>* needed) {
+void RateEvaluator::packAll(const Particles& P, Rates& out, const std::vector<double>* pressure) {
   const size_t n = P.size();
-  data_.resize(n);
-  const bool rz = cfg_.geometry == Geometry::RZ;
-#pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < n; ++i) {
-    if (needed && !(*needed)[i]) continue;
-    NeighbourData& d = data_[i];
-    d.x = P.x[i].x(); d.y = P.x[i].y(); d.z = P.x[i].z();
-    d.vx = P.v[i].x(); d.vy = P.v[i].y(); d.vz = P.v[i].z();
-    d.rho = P.rho[i];
-    d.m = sphMass(P, i);
-    d.V = d.m / d.rho;
-    d.c = eos_.c[i];
-    d.cs = eos_.c_signal[i];
-    const double ir2 = 1.0 / (d.rho * d.rho);
-    d.pr = eos_.p[i] * ir2;
-    const Mat3& S = P.S[i];
-    d.T[0] = (S(0, 0) - eos_.p[i]) * ir2;
-    d.T[1] = (S(1, 1) - eos_.p[i]) * ir2;
-    d.T[2] = (S(2, 2) - eos_.p[i]) * ir2;
-    d.T[3] = S(0, 1) * ir2;
-    d.T[4] = S(0, 2) * ir2;
-    d.T[5] = S(1, 2) * ir2;
-    if (rz) {
-      // r-z: the pair sums carry r sigma / eta^2 with eta = rho r (see the momentum sum).
-      const double ir = 1.0 / std::max(d.x, cfg_.axisRadius());
-      for (double& t : d.T) t *= ir;
-    }
-  }
-}
-
-void RateEvaluator::evaluate(const Particles& P, Rates& out) { evaluateSome(P, out, nullptr, nullptr); }
-
-void RateEvaluator::evaluate(const Particles& P, Rates& out, const std::vector<uint8_t>& active,
-                             const std::vector<uint8_t>& needed) {
-  evaluateSome(P, out, &active, &needed);
-}
-
-void RateEvaluator::evaluateSome(const Particles& P, Rates& out, const std::vector<uint8_t>* active,
-                                 const std::vector<uint8_t>* needed) {
-  const size_t n = P.size();
-  computeEos(P, eos_, needed);
+  eos_.p.resize(n);
+  eos_.c.resize(n);
+  eos_.c_signal.resize(n);
+  eos_.G.resize(n);
   out.resize(n);
   neighbours_.resize(n, 0);
-  packNeighbourData(P, needed);
-  if (!needed && needsRebuild(P)) rebuild(P);  // with `needed` the caller has updated the list
-  // The packed copy in the list's sorted order, ghosts refreshed from their sources: only the
-  // needed ones (individual steps: the active particles' neighbours), which are all the pair
-  // loop reads.
+  data_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < n; ++i) {
+    eosAt(P, i, eos_, pressure);
+    packParticle(P, i);
+  }
+  // The packed copy in the list's sorted order, ghosts refreshed from their sources.
   packed_.resize(packed_src_.size());
 #pragma omp parallel for schedule(static)
   for (size_t k = 0; k < packed_src_.size(); ++k) {
     const uint32_t s = packed_src_[k];
-    const size_t src = s < n ? size_t(s) : size_t(ghosts_[s - n].src);
-    if (needed && !(*needed)[src]) continue;
     packed_[k] = s < n ? data_[s] : ghostData(ghosts_[s - n]);
   }
-  if (cfg_.geometry == Geometry::RZ) pairLoop<true>(P, out, active);
-  else pairLoop<false>(P, out, active);
+}
+
+void RateEvaluator::packSome(const Particles& P, Rates& out, const std::vector<uint32_t>& needed,
+                             const std::vector<double>* pressure) {
+  const size_t n = P.size();
+  eos_.p.resize(n);
+  eos_.c.resize(n);
+  eos_.c_signal.resize(n);
+  eos_.G.resize(n);
+  out.resize(n);
+  neighbours_.resize(n, 0);
+  data_.resize(n);
+  packed_.resize(packed_src_.size());
+#pragma omp parallel for schedule(static)
+  for (size_t q = 0; q < needed.size(); ++q) {
+    const size_t i = needed[q];
+    eosAt(P, i, eos_, pressure);
+    packParticle(P, i);
+    packed_[real_slots_[row_of_[i]]] = data_[i];
+    for (uint32_t g = ghost_start_[i]; g < ghost_start_[i + 1]; ++g)
+      packed_[ghost_slots_[g]] = ghostData(ghosts_[packed_src_[ghost_slots_[g]] - n]);
+  }
+}
+
+void RateEvaluator::evaluate(const Particles& P, Rates& out) {
+  if (needsRebuild(P)) rebuild(P);
+  packAll(P, out);
+  if (cfg_.geometry == Geometry::RZ) pairLoop<true>(P, out, nullptr);
+  else pairLoop<false>(P, out, nullptr);
+}
+
+void RateEvaluator::evaluate(const Particles& P, Rates& out, const std::vector<uint32_t>& active,
+                             const std::vector<uint32_t>* needed, const std::vector<double>* pressure) {
+  if (needed) packSome(P, out, *needed, pressure);
+  else packAll(P, out, pressure);
+  if (cfg_.geometry == Geometry::RZ) pairLoop<true>(P, out, &active);
+  else pairLoop<false>(P, out, &active);
 }
 
 template <bool RZ>
-void RateEvaluator::pairLoop(const Particles& P, Rates& out, const std::vector<uint8_t>* active) {
+void RateEvaluator::pairLoop(const Particles& P, Rates& out, const std::vector<uint32_t>* active) {
   const PairConstants k{cfg_.h, cfg_.h * cfg_.h, kernel_.radius2(), kernel_.norm(), kernel_.invH2(),
                         cfg_.alpha, cfg_.beta, cfg_.axisRadius()};
   double dt_min = std::numeric_limits<double>::infinity();
 #pragma omp parallel
   {
     NeighbourSet nb;  // this thread's neighbours of one particle
+    const size_t count = active ? active->size() : real_slots_.size();
 #pragma omp for schedule(dynamic, 256) reduction(min : dt_min)
-    for (size_t r = 0; r < real_slots_.size(); ++r) {
+    for (size_t q = 0; q < count; ++q) {
+      const size_t r = active ? row_of_[(*active)[q]] : q;
       const uint32_t ki = real_slots_[r];
       const size_t i = packed_src_[ki];
-      if (active && !(*active)[i]) continue;
       const NeighbourData& a = packed_[ki];
       nb.gather(a, packed_, list_.data() + list_start_[r], list_start_[r + 1] - list_start_[r], k.rc2);
       nb.computeKernel(a, k.inv_h2);

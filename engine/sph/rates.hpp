@@ -38,13 +38,14 @@ class RateEvaluator {
 
   /// Compute all rates and the stable time step for a state.
   void evaluate(const Particles& P, Rates& out);
-  /// The rates of the particles with active[i] != 0 only (individual time steps); the others'
+  /// The rates of the listed `active` particles only (individual time steps); the others'
   /// entries of `out` are left as they were. Only the `needed` particles' states enter the sums:
   /// the active ones and every neighbour of theirs (updateNeighbours first, then
-  /// forEachNeighbour, gives them). The list is not checked again: P's positions must be those
-  /// updateNeighbours saw.
-  void evaluate(const Particles& P, Rates& out, const std::vector<uint8_t>& active,
-                const std::vector<uint8_t>& needed);
+  /// forEachNeighbour, gives them); null: every particle's. `pressure`, when given, holds the
+  /// pressure at each of those particles' densities (computed by the caller). The list is not
+  /// checked again: P's positions must be those updateNeighbours saw.
+  void evaluate(const Particles& P, Rates& out, const std::vector<uint32_t>& active,
+                const std::vector<uint32_t>* needed, const std::vector<double>* pressure = nullptr);
   /// Rebuild the neighbour list if some particle has moved more than half the skin.
   void updateNeighbours(const Particles& P) {
     if (needsRebuild(P)) rebuild(P);
@@ -58,6 +59,12 @@ class RateEvaluator {
   bool movedFar(const Particles& P, size_t i) const {
     return x_ref_.size() != P.size() || (P.x[i] - x_ref_[i]).squaredNorm() > moved_lim2_;
   }
+  /// The list was built for n particles (it may still need a rebuild: movedFar).
+  bool listBuilt(size_t n) const { return x_ref_.size() == n; }
+  /// How far x is from particle i's position at the last rebuild [m] (listBuilt first).
+  double distanceFromReference(size_t i, const Vec3& x) const { return (x - x_ref_[i]).norm(); }
+  /// Half the skin [m]: the list holds while no particle has moved farther than this.
+  double halfSkin() const { return 0.5 * kSkin * cfg_.h; }
   /// f(j) for every neighbour-list candidate j of particle i (real indices; a ghost stands for
   /// its source), as of the last evaluation.
   template <class F>
@@ -69,8 +76,8 @@ class RateEvaluator {
       f(s < n ? size_t(s) : size_t(ghosts_[s - n].src));
     }
   }
-  /// Pressure, sound speeds and shear modulus of every particle (or of the `needed` ones).
-  void computeEos(const Particles& P, EosState& eos, const std::vector<uint8_t>* needed = nullptr) const;
+  /// Pressure, sound speeds and shear modulus of every particle.
+  void computeEos(const Particles& P, EosState& eos) const;
   /// SPH mass of particle i for the pair sums (rz: per radian of the ring, divided by r).
   double sphMass(const Particles& P, size_t i) const;
 
@@ -107,6 +114,7 @@ class RateEvaluator {
   std::vector<uint32_t> real_slots_;   ///< packed slots of the real particles, in sorted order
   std::vector<uint32_t> list_start_, list_;  ///< per real slot (sorted order): candidate slots
   std::vector<uint32_t> row_of_;       ///< real index -> its row of list_start_
+  std::vector<uint32_t> ghost_start_, ghost_slots_;  ///< per real index: the packed slots of its ghosts
   std::vector<Vec3> x_ref_;            ///< positions at the last rebuild
   double moved_lim2_ = 0.0;            ///< (half the skin)^2
   std::vector<int> neighbours_;
@@ -114,13 +122,19 @@ class RateEvaluator {
   bool needsRebuild(const Particles& P) const;
   void rebuild(const Particles& P);
   NeighbourData ghostData(const Ghost& g) const;
-  /// data_: what each (needed) particle contributes to its neighbours' sums.
-  void packNeighbourData(const Particles& P, const std::vector<uint8_t>* needed);
-  /// The gather loop over every real particle's neighbours (RZ: the geometry).
+  /// Particle i's equation of state (eos_) and what it contributes to its neighbours' sums
+  /// (data_).
+  void eosAt(const Particles& P, size_t i, EosState& eos, const std::vector<double>* pressure = nullptr) const;
+  void packParticle(const Particles& P, size_t i);
+  /// The packed copy (packed_) of every particle's state, or only of the `needed` ones and their
+  /// ghosts (the rest of packed_ is left as it was: no active particle's sum reads it).
+  void packAll(const Particles& P, Rates& out, const std::vector<double>* pressure = nullptr);
+  void packSome(const Particles& P, Rates& out, const std::vector<uint32_t>& needed,
+                const std::vector<double>* pressure);
+  /// The gather loop over the neighbours of every real particle, or of the listed ones (RZ: the
+  /// geometry).
   template <bool RZ>
-  void pairLoop(const Particles& P, Rates& out, const std::vector<uint8_t>* active);
-  void evaluateSome(const Particles& P, Rates& out, const std::vector<uint8_t>* active,
-                    const std::vector<uint8_t>* needed);
+  void pairLoop(const Particles& P, Rates& out, const std::vector<uint32_t>* active);
   /// A particle's rates from its neighbour sums; returns its stable step.
   template <bool RZ>
   double finishParticle(const Particles& P, size_t i, const NeighbourData& a, const PairSums& s,
