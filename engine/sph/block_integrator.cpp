@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sph/integrator.hpp"
+#include "sph/parallel_for.hpp"
 
 namespace crater {
 
@@ -26,6 +27,9 @@ void collect(const std::vector<uint8_t>& marks, std::vector<uint32_t>& list) {
   for (size_t i = 0; i < marks.size(); ++i)
     if (marks[i]) list.push_back(uint32_t(i));
 }
+
+/// The bin of a step of len ticks (a power of two): len = kTicks / 2^bin.
+uint8_t binOf(int64_t len) { return uint8_t(__builtin_ctzll(uint64_t(kTicks)) - __builtin_ctzll(uint64_t(len))); }
 }  // namespace
 
 int64_t BlockIntegrator::stepFor(double dt, int64_t t, int64_t limit) const {
@@ -92,25 +96,50 @@ void BlockIntegrator::boundMotion(size_t i, const RateEvaluator& ev) {
 }
 
 bool BlockIntegrator::movedFar(int64_t t, const RateEvaluator& ev) {
-  const size_t n = len_.size();
-  if (!ev.listBuilt(n)) return true;
-  const SolverConfig& cfg = ev.config();
-  bool far = false;
-#pragma omp parallel for schedule(static) reduction(|| : far)
-  for (size_t i = 0; i < n; ++i) {
-    if (!may_leave_[i]) continue;
-    predictMotion(i, t, cfg);
-    if (ev.movedFar(view_, i)) far = true;
+  if (!ev.listBuilt(len_.size())) return true;
+  // The list of those that may have left: drop the ones a new step's bound has cleared.
+  size_t keep = 0;
+  for (uint32_t i : may_leave_list_) {
+    if (may_leave_[i]) may_leave_list_[keep++] = i;
+    else listed_[i] = 0;
   }
-  return far;
+  may_leave_list_.resize(keep);
+  const SolverConfig& cfg = ev.config();
+  return parallelAny(keep, [&](size_t q) {
+    const size_t i = may_leave_list_[q];
+    predictMotion(i, t, cfg);
+    return ev.movedFar(view_, i);
+  });
+}
+
+void BlockIntegrator::listMayLeave() {
+  may_leave_list_.clear();
+  for (size_t i = 0; i < may_leave_.size(); ++i) {
+    listed_[i] = may_leave_[i];
+    if (may_leave_[i]) may_leave_list_.push_back(uint32_t(i));
+  }
+}
+
+void BlockIntegrator::rebin(const std::vector<uint32_t>& starters) {
+  for (uint32_t i : starters) {
+    const uint8_t b = binOf(len_[i]);
+    if (b != bin_[i]) {
+      --occupancy_[bin_[i]];
+      ++occupancy_[b];
+      bin_[i] = b;
+      members_[b].push_back(i);  // its entry in the old bin is dropped when that bin is next read
+    }
+    if (may_leave_[i] && !listed_[i]) {
+      listed_[i] = 1;
+      may_leave_list_.push_back(i);
+    }
+  }
 }
 
 bool BlockIntegrator::startSteps(int64_t t, const std::vector<uint32_t>& starters, const RateEvaluator& ev,
                                  bool wake) {
   new_len_.resize(len_.size());
-  bool woke = false;
-#pragma omp parallel for schedule(static) reduction(|| : woke)
-  for (size_t q = 0; q < starters.size(); ++q) {
+  const bool woke = parallelAny(starters.size(), [&](size_t q) {
     const size_t i = starters[q];
     // Its own stable step, at most 4 times its neighbours' (their steps before this time: the
     // choice depends on no order).
@@ -121,25 +150,26 @@ bool BlockIntegrator::startSteps(int64_t t, const std::vector<uint32_t>& starter
     // Wake-up: a neighbour in the middle of a step more than 4 times longer cuts it here (from
     // the starters' side: only their neighbours can be woken; the mark is idempotent). No step
     // is longer than the cycle.
-    if (!wake || 4 * len >= kTicks) continue;
+    bool some = false;
+    if (!wake || 4 * len >= kTicks) return some;
     ev.forEachNeighbour(i, [&](size_t j) {
       if (!at_start_[j] && !at_mid_[j] && len_[j] > 4 * len) {
         mark(woken_[j]);
-        woke = true;
+        some = true;
       }
     });
-  }
-#pragma omp parallel for schedule(static)
-  for (size_t q = 0; q < starters.size(); ++q) {
+    return some;
+  });
+  parallelFor(starters.size(), [&](size_t q) {
     const size_t i = starters[q];
     start_.x[i] = view_.x[i];
     t0_[i] = t;
     len_[i] = new_len_[i];
-    next_[i] = t + len_[i] / 2;
     r0_.dv[i] = eval_.dv[i]; r0_.drho[i] = eval_.drho[i]; r0_.du[i] = eval_.du[i];
     r0_.du_viscous[i] = eval_.du_viscous[i]; r0_.du_deviatoric[i] = eval_.du_deviatoric[i]; r0_.dS[i] = eval_.dS[i];
     boundMotion(i, ev);
-  }
+  });
+  rebin(starters);
   if (woke) collect(woken_, woken_list_);
   return woke;
 }
@@ -149,12 +179,24 @@ const std::vector<uint32_t>* BlockIntegrator::markNeeded(const std::vector<uint3
   // Marking more particles than needed changes no result (an unneeded particle's state is read
   // by no sum); when half of them are active, taking all is cheaper than finding the others.
   if (2 * which.size() >= len_.size()) return nullptr;
-#pragma omp parallel for schedule(static)
-  for (size_t q = 0; q < which.size(); ++q) {
+  needed_list_.clear();
+  if (which.size() < kSerialBelow / 16) {  // a few: listed as they are marked
+    auto add = [&](size_t j) {
+      if (needed_[j]) return;
+      needed_[j] = 1;
+      needed_list_.push_back(uint32_t(j));
+    };
+    for (uint32_t i : which) {
+      add(i);
+      ev.forEachNeighbour(i, add);
+    }
+    return &needed_list_;
+  }
+  parallelFor(which.size(), [&](size_t q) {
     const size_t i = which[q];
     mark(needed_[i]);
     ev.forEachNeighbour(i, [&](size_t j) { mark(needed_[j]); });
-  }
+  });
   collect(needed_, needed_list_);
   return &needed_list_;
 }
@@ -162,7 +204,8 @@ const std::vector<uint32_t>* BlockIntegrator::markNeeded(const std::vector<uint3
 void BlockIntegrator::count(const std::vector<uint32_t>& which) {
   long bins[kMaxBin + 1] = {};
   int64_t shortest = kTicks;
-#pragma omp parallel for schedule(static) reduction(+ : bins[:kMaxBin + 1]) reduction(min : shortest)
+#pragma omp parallel for schedule(static) reduction(+ : bins[:kMaxBin + 1]) reduction(min : shortest) \
+    if (which.size() >= kSerialBelow)
   for (size_t q = 0; q < which.size(); ++q) {
     const int64_t len = len_[which[q]];
     int bin = 0;
@@ -196,8 +239,16 @@ double BlockIntegrator::beginCycle(Particles& P, RateEvaluator& ev, double dt_ma
   len_.assign(n, kTicks);
   for (size_t i = 0; i < n; ++i) len_[i] = stepFor(r0_.dt[i], 0, kTicks);
   limitByNeighbours(ev);
-  next_.resize(n);
-  for (size_t i = 0; i < n; ++i) next_[i] = len_[i] / 2;
+  bin_.resize(n);
+  members_.resize(kMaxBin + 1);
+  for (auto& m : members_) m.clear();
+  occupancy_.assign(kMaxBin + 1, 0);
+  for (size_t i = 0; i < n; ++i) {
+    bin_[i] = binOf(len_[i]);
+    members_[bin_[i]].push_back(uint32_t(i));
+    ++occupancy_[bin_[i]];
+  }
+  now_ = 0;
   shortest_ = L;
   if (everyone_.size() != n) {
     everyone_.resize(n);
@@ -210,11 +261,13 @@ double BlockIntegrator::beginCycle(Particles& P, RateEvaluator& ev, double dt_ma
   woken_.assign(n, 0);
   past_mid_.assign(n, 0);
   may_leave_.resize(n);
+  listed_.resize(n);
   pressure_.resize(n);
   needed_list_.clear();
   woken_list_.clear();
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) boundMotion(i, ev);
+  listMayLeave();
   return L;
 }
 
@@ -234,49 +287,58 @@ void BlockIntegrator::limitByNeighbours(const RateEvaluator& ev) {
 }
 
 int64_t BlockIntegrator::nextStage() {
-  const size_t n = len_.size();
-  int64_t t = kTicks;
-#pragma omp parallel for schedule(static) reduction(min : t)
-  for (size_t i = 0; i < n; ++i) t = std::min(t, next_[i]);
+  // A particle's steps are aligned (stepFor), so its next stage is the first multiple of its
+  // half step after the last stage: the next stage is the finest occupied bin's, and at it are
+  // all the particles of every bin whose half step divides it.
+  int finest = kMaxBin;
+  while (finest > 0 && occupancy_[size_t(finest)] == 0) --finest;
+  const int64_t h = (kTicks >> finest) / 2;
+  const int64_t t = (now_ / h + 1) * h;
+  now_ = t;
   mids_.clear();
   starts_.clear();
   active_.clear();
   if (t == kTicks) return t;
-  for (size_t i = 0; i < n; ++i) {
-    if (next_[i] != t) continue;
-    active_.push_back(uint32_t(i));
-    if (past_mid_[i]) {
-      at_start_[i] = 1;
-      starts_.push_back(uint32_t(i));
-    } else {
-      at_mid_[i] = 1;
-      mids_.push_back(uint32_t(i));
+  for (int b = finest; b >= 0 && t % ((kTicks >> b) / 2) == 0; --b) {
+    // The bin's list, without the entries of particles that have left it (or are listed twice).
+    std::vector<uint32_t>& m = members_[size_t(b)];
+    size_t keep = 0;
+    for (uint32_t i : m) {
+      if (bin_[i] != b || at_mid_[i] || at_start_[i]) continue;
+      m[keep++] = i;
+      if (past_mid_[i]) {
+        at_start_[i] = 1;
+        starts_.push_back(i);
+      } else {
+        at_mid_[i] = 1;
+        mids_.push_back(i);
+      }
     }
+    m.resize(keep);
   }
+  active_ = mids_;
+  active_.insert(active_.end(), starts_.begin(), starts_.end());
   return t;
 }
 
 void BlockIntegrator::acceptStarts(const std::vector<uint32_t>& starters) {
-#pragma omp parallel for schedule(static)
-  for (size_t q = 0; q < starters.size(); ++q) {
+  parallelFor(starters.size(), [&](size_t q) {
     const size_t i = starters[q];
     start_.v[i] = view_.v[i]; start_.rho[i] = view_.rho[i]; start_.u[i] = view_.u[i];
     start_.u_viscous[i] = view_.u_viscous[i]; start_.u_deviatoric[i] = view_.u_deviatoric[i];
     start_.S[i] = view_.S[i];
     past_mid_[i] = 0;
-  }
+  });
 }
 
 void BlockIntegrator::acceptMidpoints() {
-#pragma omp parallel for schedule(static)
-  for (size_t q = 0; q < mids_.size(); ++q) {
+  parallelFor(mids_.size(), [&](size_t q) {
     const size_t i = mids_[q];
     r1_.dv[i] = eval_.dv[i]; r1_.drho[i] = eval_.drho[i]; r1_.du[i] = eval_.du[i];
     r1_.du_viscous[i] = eval_.du_viscous[i]; r1_.du_deviatoric[i] = eval_.du_deviatoric[i];
     r1_.dS[i] = eval_.dS[i];
     past_mid_[i] = 1;
-    next_[i] = t0_[i] + len_[i];
-  }
+  });
 }
 
 void BlockIntegrator::clearMarks() {
@@ -294,14 +356,12 @@ void BlockIntegrator::wakeUp(int64_t t, RateEvaluator& ev, const std::vector<Mat
   for (uint32_t i : needed_list_) needed_[i] = 0;
   const std::vector<uint32_t>* needed = markNeeded(woken_list_, ev);
   particle_evaluations += double(woken_list_.size());
-  const size_t count_needed = needed ? needed->size() : len_.size();
-#pragma omp parallel for schedule(static)
-  for (size_t q = 0; q < count_needed; ++q) {
+  parallelFor(needed ? needed->size() : len_.size(), [&](size_t q) {
     const size_t i = needed ? (*needed)[q] : q;
-    if (at_start_[i] || at_mid_[i]) continue;  // the stage's own particles are where they are
+    if (at_start_[i] || at_mid_[i]) return;  // the stage's own particles are where they are
     predictMotion(i, t, cfg);
     predictState(i, t, mats);
-  }
+  });
   ev.evaluate(view_, eval_, woken_list_, needed, &pressure_);
   // Now the woken particles are the ones at a step start.
   for (uint32_t i : mids_) at_mid_[i] = 0;
@@ -336,18 +396,17 @@ double BlockIntegrator::cycle(Particles& P, RateEvaluator& ev, double dt_max) {
       ev.updateNeighbours(view_, true);
 #pragma omp parallel for schedule(static)
       for (size_t i = 0; i < n; ++i) boundMotion(i, ev);
+      listMayLeave();
     }
     // Only the active particles and their neighbours need their state now (the others' views
     // are brought up to date when they are needed).
     const std::vector<uint32_t>* needed = markNeeded(active_, ev);
     particle_evaluations += double(active_.size());
-    const size_t count_needed = needed ? needed->size() : n;
-#pragma omp parallel for schedule(static)
-    for (size_t q = 0; q < count_needed; ++q) {
+    parallelFor(needed ? needed->size() : n, [&](size_t q) {
       const size_t i = needed ? (*needed)[q] : q;
       predictMotion(i, t, cfg);
       predictState(i, t, mats);
-    }
+    });
     ev.evaluate(view_, eval_, active_, needed, &pressure_);
     acceptMidpoints();
     if (on_step_ends) on_step_ends(double(t) * tick_, view_, r1_, starts_);

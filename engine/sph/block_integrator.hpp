@@ -62,10 +62,15 @@ class BlockIntegrator {
   std::vector<uint8_t> at_mid_, at_start_, needed_;  ///< at the current stage (reset after it)
   std::vector<uint8_t> woken_;     ///< startSteps: cut by a starting neighbour's shorter step
   std::vector<uint8_t> past_mid_;  ///< its midpoint stage is done
-  std::vector<int64_t> next_;      ///< its next stage: its step's midpoint or end [ticks]
+  std::vector<uint8_t> bin_;       ///< its bin: its step is 2^(kMaxBin + 1 - bin) ticks
+  /// Per bin: its particles (and entries of some that have left it since: bin_ tells).
+  std::vector<std::vector<uint32_t>> members_;
+  std::vector<size_t> occupancy_;  ///< particles per bin
+  int64_t now_ = 0;                ///< the last stage [ticks]
   /// Its motion over its current step may take it past half the neighbour list's skin: checked
   /// exactly at every stage (the others cannot have left it; boundMotion).
-  std::vector<uint8_t> may_leave_;
+  std::vector<uint8_t> may_leave_, listed_;  ///< listed_: in may_leave_list_
+  std::vector<uint32_t> may_leave_list_;
   std::vector<int64_t> new_len_;   ///< startSteps: the starters' new steps [ticks]
   std::vector<double> pressure_;   ///< the pressure at its predicted density (predictState)
   // The current stage's particles, in index order.
@@ -102,6 +107,10 @@ class BlockIntegrator {
   int64_t nextStage();
   /// Some particle has left the neighbour list's skin by tick t (exact: those that may have).
   bool movedFar(int64_t t, const RateEvaluator& ev);
+  /// may_leave_list_ from the marks of every particle.
+  void listMayLeave();
+  /// The starters' new bins (members_, occupancy_) and their marks of may_leave_.
+  void rebin(const std::vector<uint32_t>& starters);
   /// The particles at a midpoint keep its rates; those at a step start begin the next step.
   void acceptMidpoints();
   void acceptStarts(const std::vector<uint32_t>& starters);

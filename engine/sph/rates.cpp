@@ -1,6 +1,7 @@
 #include "sph/rates.hpp"
 
 #include "sph/pair_terms.hpp"
+#include "sph/parallel_for.hpp"
 
 #include <Eigen/LU>
 
@@ -107,15 +108,14 @@ void RateEvaluator::packSome(const Particles& P, Rates& out, const std::vector<u
   neighbours_.resize(n, 0);
   data_.resize(n);
   packed_.resize(packed_src_.size());
-#pragma omp parallel for schedule(static)
-  for (size_t q = 0; q < needed.size(); ++q) {
+  parallelFor(needed.size(), [&](size_t q) {
     const size_t i = needed[q];
     eosAt(P, i, eos_, pressure);
     packParticle(P, i);
     packed_[real_slots_[row_of_[i]]] = data_[i];
     for (uint32_t g = ghost_start_[i]; g < ghost_start_[i + 1]; ++g)
       packed_[ghost_slots_[g]] = ghostData(ghosts_[packed_src_[ghost_slots_[g]] - n]);
-  }
+  });
 }
 
 void RateEvaluator::evaluate(const Particles& P, Rates& out) {
@@ -137,27 +137,34 @@ template <bool RZ>
 void RateEvaluator::pairLoop(const Particles& P, Rates& out, const std::vector<uint32_t>* active) {
   const PairConstants k{cfg_.h, cfg_.h * cfg_.h, kernel_.radius2(), kernel_.norm(), kernel_.invH2(),
                         cfg_.alpha, cfg_.beta, cfg_.axisRadius()};
+  // The rates of the q-th particle (of the list, or of the sorted order); returns its step.
+  const size_t count = active ? active->size() : real_slots_.size();
+  auto one = [&](size_t q, NeighbourSet& nb) {
+    const size_t r = active ? row_of_[(*active)[q]] : q;
+    const uint32_t ki = real_slots_[r];
+    const size_t i = packed_src_[ki];
+    const NeighbourData& a = packed_[ki];
+    nb.gather(a, packed_, list_.data() + list_start_[r], list_start_[r + 1] - list_start_[r], k.rc2);
+    nb.computeKernel(a, k.inv_h2);
+    const double inv_ri = RZ ? 1.0 / std::max(a.x, k.axis_r) : 1.0;
+    const double ri = 1.0 / inv_ri;  // r-z: the regularised radius of i (as the weights see it)
+    LaneSums lanes;
+    for (size_t q0 = 0; q0 < nb.padded(); q0 += kLanes) addPairs<RZ>(a, nb, q0, k, inv_ri, ri, lanes);
+    const PairSums s = lanes.total(int(nb.size()));
+    neighbours_[i] = s.count;
+    out.dt[i] = finishParticle<RZ>(P, i, a, s, out);
+    return out.dt[i];
+  };
   double dt_min = std::numeric_limits<double>::infinity();
+  if (count < kSerialBelow) {
+    static thread_local NeighbourSet nb;  // kept: its buffers are not allocated again
+    for (size_t q = 0; q < count; ++q) dt_min = std::min(dt_min, one(q, nb));
+  } else {
 #pragma omp parallel
-  {
-    NeighbourSet nb;  // this thread's neighbours of one particle
-    const size_t count = active ? active->size() : real_slots_.size();
+    {
+      NeighbourSet nb;  // this thread's neighbours of one particle
 #pragma omp for schedule(dynamic, 256) reduction(min : dt_min)
-    for (size_t q = 0; q < count; ++q) {
-      const size_t r = active ? row_of_[(*active)[q]] : q;
-      const uint32_t ki = real_slots_[r];
-      const size_t i = packed_src_[ki];
-      const NeighbourData& a = packed_[ki];
-      nb.gather(a, packed_, list_.data() + list_start_[r], list_start_[r + 1] - list_start_[r], k.rc2);
-      nb.computeKernel(a, k.inv_h2);
-      const double inv_ri = RZ ? 1.0 / std::max(a.x, k.axis_r) : 1.0;
-      const double ri = 1.0 / inv_ri;  // r-z: the regularised radius of i (as the weights see it)
-      LaneSums lanes;
-      for (size_t q0 = 0; q0 < nb.padded(); q0 += kLanes) addPairs<RZ>(a, nb, q0, k, inv_ri, ri, lanes);
-      const PairSums s = lanes.total(int(nb.size()));
-      neighbours_[i] = s.count;
-      out.dt[i] = finishParticle<RZ>(P, i, a, s, out);
-      dt_min = std::min(dt_min, out.dt[i]);
+      for (size_t q = 0; q < count; ++q) dt_min = std::min(dt_min, one(q, nb));
     }
   }
   out.dt_limit = dt_min;
