@@ -13,10 +13,11 @@ namespace {
 /// docs/performance.md. Global steps (studies/rz_vs_3d.json): 1.20 and 1.39 us for the 3d
 /// quarter, 0.94 and 0.69 us for rz, at h = 0.5 and 0.25 cm; the 3d figure, so that the bound is
 /// not optimistic. Individual steps pay the bookkeeping of the stages on top: 1.46 us on
-/// the 3d quarter of the reference scene (2 threads; docs/performance.md, the 3d reference run),
-/// 1.96 us for the reference rz scene (one thread); the larger, again.
+/// the 3d quarter of the reference scene (2 threads, 8fdaf4c; docs/performance.md, the 3d
+/// reference run), 1.40-1.56 us for the reference rz scene (4 replicates, one thread each, two
+/// at a time); the larger, again.
 constexpr double kSecondsPerParticleStep = 1.2e-6;
-constexpr double kSecondsPerParticleStepIndividual = 2.0e-6;
+constexpr double kSecondsPerParticleStepIndividual = 1.6e-6;
 }  // namespace
 
 namespace {

@@ -15,6 +15,10 @@
 /// predicted state becomes its state) and it starts a short one, so that a shock entering a
 /// quiet region meets particles that step as fast as it. At the end of a cycle every particle is
 /// synchronised again: the energy budget, the diagnostics and the checkpoints happen there.
+/// A stage costs what its particles cost: the bins list who is at it, only the needed
+/// particles (the active ones and their neighbours) are predicted, and the neighbour list is
+/// checked exactly for the particles a bound of their motion since the last rebuild does not
+/// clear, so that it is rebuilt at the same stages as if every particle were checked.
 /// Deterministic: the stages, the bins and the wake-ups follow from the state alone; every loop
 /// is a gather, an exact reduction (min, or, integer sums) or sets marks 0 -> 1 from several
 /// threads (a set: the same in any order), so any thread count gives the same run.
