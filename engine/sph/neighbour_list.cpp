@@ -20,6 +20,18 @@ void flatten(const std::vector<std::vector<uint32_t>>& rows, std::vector<uint32_
 }
 }  // namespace
 
+void RateEvaluator::indexGhostSlots(size_t n) {
+  // Each real particle's ghost slots, in slot order (refreshed with it when only some states are
+  // packed: packSome).
+  ghost_start_.assign(n + 1, 0);
+  for (size_t g = 0; g < ghosts_.size(); ++g) ++ghost_start_[ghosts_[g].src + 1];
+  for (size_t i = 0; i < n; ++i) ghost_start_[i + 1] += ghost_start_[i];
+  ghost_slots_.resize(ghosts_.size());
+  std::vector<uint32_t> fill(ghost_start_.begin(), ghost_start_.end() - 1);
+  for (size_t k = 0; k < packed_src_.size(); ++k)
+    if (packed_src_[k] >= n) ghost_slots_[fill[ghosts_[packed_src_[k] - n].src]++] = uint32_t(k);
+}
+
 NeighbourData RateEvaluator::ghostData(const Ghost& g) const {
   NeighbourData m = data_[g.src];
   if (g.flip_x) { m.x = -m.x; m.vx = -m.vx; m.T[3] = -m.T[3]; m.T[4] = -m.T[4]; }
@@ -114,14 +126,7 @@ void RateEvaluator::rebuild(const Particles& P) {
   }
   row_of_.assign(n, 0);
   for (size_t r = 0; r < real_slots_.size(); ++r) row_of_[packed_src_[real_slots_[r]]] = uint32_t(r);
-  // Each real particle's ghost slots (refreshed with it when only some states are packed).
-  ghost_start_.assign(n + 1, 0);
-  for (size_t g = 0; g < ghosts_.size(); ++g) ++ghost_start_[ghosts_[g].src + 1];
-  for (size_t i = 0; i < n; ++i) ghost_start_[i + 1] += ghost_start_[i];
-  ghost_slots_.resize(ghosts_.size());
-  std::vector<uint32_t> fill(ghost_start_.begin(), ghost_start_.end() - 1);
-  for (size_t k = 0; k < total; ++k)
-    if (packed_src_[k] >= n) ghost_slots_[fill[ghosts_[packed_src_[k] - n].src]++] = uint32_t(k);
+  indexGhostSlots(n);
   flatten(lists, list_start_, list_);
 }
 

@@ -74,8 +74,7 @@ void RateEvaluator::packParticle(const Particles& P, size_t i) {
   }
 }
 
-void RateEvaluator::packAll(const Particles& P, Rates& out, const std::vector<double>* pressure) {
-  const size_t n = P.size();
+void RateEvaluator::sizeBuffers(size_t n, Rates& out) {
   eos_.p.resize(n);
   eos_.c.resize(n);
   eos_.c_signal.resize(n);
@@ -83,13 +82,18 @@ void RateEvaluator::packAll(const Particles& P, Rates& out, const std::vector<do
   out.resize(n);
   neighbours_.resize(n, 0);
   data_.resize(n);
+  packed_.resize(packed_src_.size());
+}
+
+void RateEvaluator::packAll(const Particles& P, Rates& out, const std::vector<double>* pressure) {
+  const size_t n = P.size();
+  sizeBuffers(n, out);
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) {
     eosAt(P, i, eos_, pressure);
     packParticle(P, i);
   }
   // The packed copy in the list's sorted order, ghosts refreshed from their sources.
-  packed_.resize(packed_src_.size());
 #pragma omp parallel for schedule(static)
   for (size_t k = 0; k < packed_src_.size(); ++k) {
     const uint32_t s = packed_src_[k];
@@ -100,14 +104,7 @@ void RateEvaluator::packAll(const Particles& P, Rates& out, const std::vector<do
 void RateEvaluator::packSome(const Particles& P, Rates& out, const std::vector<uint32_t>& needed,
                              const std::vector<double>* pressure) {
   const size_t n = P.size();
-  eos_.p.resize(n);
-  eos_.c.resize(n);
-  eos_.c_signal.resize(n);
-  eos_.G.resize(n);
-  out.resize(n);
-  neighbours_.resize(n, 0);
-  data_.resize(n);
-  packed_.resize(packed_src_.size());
+  sizeBuffers(n, out);
   parallelFor(needed.size(), [&](size_t q) {
     const size_t i = needed[q];
     eosAt(P, i, eos_, pressure);

@@ -121,6 +121,8 @@ class RateEvaluator {
   long rebuilds_ = 0;
   bool needsRebuild(const Particles& P) const;
   void rebuild(const Particles& P);
+  /// ghost_start_, ghost_slots_ from the packed slots of the ghosts (rebuild).
+  void indexGhostSlots(size_t n);
   NeighbourData ghostData(const Ghost& g) const;
   /// Particle i's equation of state (eos_) and what it contributes to its neighbours' sums
   /// (data_).
@@ -129,6 +131,8 @@ class RateEvaluator {
   /// The packed copy (packed_) of every particle's state, or only of the `needed` ones and their
   /// ghosts (the rest of packed_ is left as it was: no active particle's sum reads it).
   void packAll(const Particles& P, Rates& out, const std::vector<double>* pressure = nullptr);
+  /// The per-particle buffers (and `out`) sized for n particles and the list's packed slots.
+  void sizeBuffers(size_t n, Rates& out);
   void packSome(const Particles& P, Rates& out, const std::vector<uint32_t>& needed,
                 const std::vector<double>* pressure);
   /// The gather loop over the neighbours of every real particle, or of the listed ones (RZ: the
