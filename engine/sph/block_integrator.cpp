@@ -165,8 +165,7 @@ bool BlockIntegrator::startSteps(int64_t t, const std::vector<uint32_t>& starter
     start_.x[i] = view_.x[i];
     t0_[i] = t;
     len_[i] = new_len_[i];
-    r0_.dv[i] = eval_.dv[i]; r0_.drho[i] = eval_.drho[i]; r0_.du[i] = eval_.du[i];
-    r0_.du_viscous[i] = eval_.du_viscous[i]; r0_.du_deviatoric[i] = eval_.du_deviatoric[i]; r0_.dS[i] = eval_.dS[i];
+    r0_.copyParticle(eval_, i);
     boundMotion(i, ev);
   });
   rebin(starters);
@@ -334,9 +333,7 @@ void BlockIntegrator::acceptStarts(const std::vector<uint32_t>& starters) {
 void BlockIntegrator::acceptMidpoints() {
   parallelFor(mids_.size(), [&](size_t q) {
     const size_t i = mids_[q];
-    r1_.dv[i] = eval_.dv[i]; r1_.drho[i] = eval_.drho[i]; r1_.du[i] = eval_.du[i];
-    r1_.du_viscous[i] = eval_.du_viscous[i]; r1_.du_deviatoric[i] = eval_.du_deviatoric[i];
-    r1_.dS[i] = eval_.dS[i];
+    r1_.copyParticle(eval_, i);
     past_mid_[i] = 1;
   });
 }

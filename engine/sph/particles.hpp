@@ -86,6 +86,11 @@ struct Rates {
     dv.resize(n); drho.resize(n); du.resize(n); du_viscous.resize(n); du_deviatoric.resize(n); dS.resize(n);
     dt.resize(n);
   }
+  /// Particle i's rates (not its stable step) taken from `from`.
+  void copyParticle(const Rates& from, size_t i) {
+    dv[i] = from.dv[i]; drho[i] = from.drho[i]; du[i] = from.du[i];
+    du_viscous[i] = from.du_viscous[i]; du_deviatoric[i] = from.du_deviatoric[i]; dS[i] = from.dS[i];
+  }
 };
 
 }  // namespace crater
