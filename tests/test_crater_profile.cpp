@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
+#include "measure/crater_history.hpp"
 #include "measure/crater_profile.hpp"
 
 using namespace crater;
@@ -115,7 +117,9 @@ TEST(CraterProfile, AFlatTargetsSettlingBumpIsNoRim) {
     const std::vector<int> nb(flat.size(), 100);
     const CraterMetrics m = measureCrater(surfaceProfile(flat, nb, options(true)), surfaceProfile(bumped, nb, options(true)));
     EXPECT_EQ(m.found, bump > 1e-6) << "bump " << bump;
-    EXPECT_NEAR(m.rim_height, bump, 1e-12);
+    // The crest is read off the parabola through the window, which a one-bin bump only lifts.
+    EXPECT_GT(m.rim_height, 0.0);
+    EXPECT_LE(m.rim_height, bump);
   }
 }
 
@@ -202,4 +206,120 @@ TEST(CraterProfile, AJetStandingInADeepBowlIsNoRim) {
     EXPECT_NEAR(m.depth, clean.depth, first == 0 ? 0.25 * kH : 1e-12);
     EXPECT_NEAR(m.apparent_radius, clean.apparent_radius, 1e-12);
   }
+}
+
+namespace {
+/// A profile of rings (one column per bin) whose tops are `top(r)`.
+SurfaceProfile ringProfile(const std::function<double(double)>& top) {
+  Particles P;
+  const int n = int(kR / kH);
+  for (int i = 0; i < n; ++i) addColumn(P, (i + 0.5) * kH, 0.0, top((i + 0.5) * kH));
+  return surfaceProfile(P, std::vector<int>(P.size(), 100), options(true));
+}
+SurfaceProfile levelProfile() { return ringProfile([](double) { return 0.0; }); }
+}  // namespace
+
+TEST(CraterProfile, TheFittedCrestLiesBetweenBinsWithItsError) {
+  // A ridge whose crest lies 0.3 bins off a bin centre: the parabola through the window finds it
+  // within a tenth of a bin, and says it is located.
+  const double crest = 0.0375 - 0.2 * kH;
+  auto ridge = [&](double r) {
+    const double bowl = r < 0.03 ? -0.02 * (1.0 - (r / 0.03) * (r / 0.03)) : 0.0;
+    return bowl + 0.005 * std::exp(-std::pow((r - crest) / 0.008, 2));
+  };
+  const CraterMetrics m = measureCrater(levelProfile(), ringProfile(ridge));
+  std::printf("crest %.5g m: fitted %.5g +- %.2g m (bin measure %.5g m), window %.3g m\n", crest, m.rim_radius,
+              m.rim_radius_se, m.rim_radius_bin, m.fit_window);
+  ASSERT_TRUE(m.found && m.rim_located);
+  EXPECT_NEAR(m.rim_radius, crest, 0.1 * kH);
+  EXPECT_GT(m.rim_radius_se, 0.0);
+  EXPECT_LT(m.rim_radius_se, 0.2 * kH);
+  EXPECT_NEAR(m.depth, 0.02 + 0.005, 0.1 * kH);  // the floor fitted too: bowl bottom to crest
+}
+
+TEST(CraterProfile, AQuantisedRimIsTrackedBetweenBins) {
+  // A broad rim whose column tops are whole quarter spacings (a grain landing raises a column
+  // by a step), its crest moved outward by a tenth of a bin at a time: the fitted crest follows
+  // it within a quarter of a bin; the highest single bin stays put, then jumps by a bin.
+  double worst = 0.0, worst_bin = 0.0;
+  for (int k = 0; k <= 10; ++k) {
+    const double centre = 0.042 + 0.1 * kH * k;
+    auto rim = [&](double r) {
+      const double bowl = r < 0.03 ? -0.02 * (1.0 - (r / 0.03) * (r / 0.03)) : 0.0;
+      const double hump = 0.006 * std::exp(-std::pow((r - centre) / 0.008, 2));
+      return bowl + std::round(hump / (0.25 * kH)) * 0.25 * kH;
+    };
+    const CraterMetrics m = measureCrater(levelProfile(), ringProfile(rim));
+    ASSERT_TRUE(m.found);
+    worst = std::max(worst, std::abs(m.rim_radius - centre));
+    worst_bin = std::max(worst_bin, std::abs(m.rim_radius_bin - centre));
+  }
+  std::printf("largest distance from the crest: fitted %.3g bins, single bin %.3g bins\n", worst / kH, worst_bin / kH);
+  EXPECT_LT(worst, 0.25 * kH);
+}
+
+TEST(CraterProfile, ACrestTooFlatToLocateSaysSo) {
+  // A rim whose top is flat over 4 cm: no curvature to fit. The crest is not snapped to a bin:
+  // it is reported as not located, its error the window's spread.
+  auto plateau = [](double r) {
+    if (r < 0.03) return -0.02 * (1.0 - (r / 0.03) * (r / 0.03));
+    return r < 0.07 ? 0.004 : 0.0;
+  };
+  const CraterMetrics m = measureCrater(levelProfile(), ringProfile(plateau));
+  std::printf("flat crest: R_rim %.4g m +- %.3g m, located %d\n", m.rim_radius, m.rim_radius_se, int(m.rim_located));
+  ASSERT_TRUE(m.found);
+  EXPECT_FALSE(m.rim_located);
+  EXPECT_NEAR(m.rim_radius_se, m.fit_window / std::sqrt(3.0), 1e-12);
+}
+
+TEST(AutoEnd, StopsWhenTheApparentCraterAndTheFittedRimHoldAndTheBedIsQuiet) {
+  // The apparent crater grows to 4.2 cm by check 20 and creeps 0.05% a check after; the rim
+  // shrinks by 0.7% a check to check 25, so it stays within its 2% of check 23 from there; the
+  // bed's kinetic energy falls below 5% by check 15. The rule stops 10 checks after check 23.
+  auto R_app = [](int k) { return k < 20 ? 0.042 * k / 20.0 : 0.042 * (1.0 + 0.0005 * (k - 20)); };
+  auto V_app = [&](int k) { return 6e-5 * std::pow(R_app(k) / 0.042, 3); };
+  auto rim = [](int k) { return k < 25 ? 0.06 - 0.0004 * k : 0.05; };
+  AutoEndRule rule;
+  int stop = -1;
+  for (int k = 0; k < 100 && stop < 0; ++k) {
+    rule.check(R_app(k), V_app(k), rim(k), 0.035, k < 15 ? 0.5 : 0.01);
+    if (rule.stopped) stop = k;
+  }
+  EXPECT_EQ(stop, 33);
+  // A rim that jumps between two crests 10% apart keeps restarting the window.
+  AutoEndRule jumping;
+  for (int k = 0; k < 60; ++k) jumping.check(0.042, 6e-5, k % 7 == 6 ? 0.055 : 0.05, 0.035, 0.01);
+  EXPECT_FALSE(jumping.stopped);
+  // Growth above the 1% tolerance per window restarts it: 0.2% a check is 2% a window.
+  AutoEndRule growing;
+  for (int k = 0; k < 60; ++k) growing.check(0.04 * (1.0 + 0.002 * k), 6e-5 * (1.0 + 0.006 * k), 0.05, 0.035, 0.01);
+  EXPECT_FALSE(growing.stopped);
+  // No crater at all (an unstruck target) is no change: it stops after the window. A crater
+  // that then opens restarts it.
+  AutoEndRule none;
+  for (int k = 0; k < 11; ++k) none.check(0.0, 0.0, 0.0, 0.0, 0.01);
+  EXPECT_TRUE(none.stopped);
+  AutoEndRule opens;
+  for (int k = 0; k < 11; ++k) opens.check(k < 8 ? 0.0 : 0.01, k < 8 ? 0.0 : 1e-6, 0.0, 0.0, 0.01);
+  EXPECT_FALSE(opens.stopped);
+}
+
+TEST(CraterProfile, ALandedEjectaRidgeBeyondTheRimIsNoRim) {
+  // A 0.35 cm rim at 3.7 cm whose outer flank falls only to a 0.25 cm blanket, and at 6 cm a
+  // ridge of landed ejecta two bins wide standing 0.7 cm (rz rings that landed together): the
+  // rim is the crest beside the cavity, not the ridge (kRimReach: within 1.6 apparent radii).
+  auto surface_with_ridge = [](double r) {
+    if (r < 0.03) return -0.02 * (1.0 - (r / 0.03) * (r / 0.03));
+    double z = 0.0035 * std::exp(-std::pow((r - 0.037) / 0.006, 2));
+    if (r > 0.041 && r < 0.058) z = std::max(z, 0.0025);  // the blanket beyond the rim
+    if (std::abs(r - 0.06) < kH) z = 0.007;                // the ridge
+    return z;
+  };
+  const CraterMetrics m = measureCrater(levelProfile(), ringProfile(surface_with_ridge));
+  std::printf("R_rim %.4g m (single bin %.4g m), apparent radius %.4g m\n", m.rim_radius, m.rim_radius_bin, m.apparent_radius);
+  ASSERT_TRUE(m.found && m.apparent_found);
+  // Within a bin of the crest: the blanket's shoulder inside the window pulls the parabola's
+  // vertex outward (measured +0.5 bin).
+  EXPECT_NEAR(m.rim_radius, 0.037, kH);
+  EXPECT_NEAR(m.rim_radius_bin, 0.06, kH);  // the first-maximum rule takes the ridge
 }

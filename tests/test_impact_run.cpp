@@ -93,7 +93,10 @@ void expectQuickImpact(const std::string& scene) {
   const double longest_step = r["run"]["dt_max_s"].get<double>();
   std::ifstream hc(out / "crater_history.csv");
   std::getline(hc, line);
-  EXPECT_EQ(line, "t_s,rim_radius_m,depth_m,rim_height_m,rim_found,target_kinetic_fraction,escaped_kinetic_fraction");
+  // The first seven columns; the rest (the bed's share, the apparent crater, the fit's error,
+  // the single-bin measure) follow.
+  EXPECT_EQ(line.substr(0, line.find(",bed_kinetic_fraction")),
+            "t_s,rim_radius_m,depth_m,rim_height_m,rim_found,target_kinetic_fraction,escaped_kinetic_fraction");
   std::vector<std::array<double, 7>> hist;
   while (std::getline(hc, line)) {
     std::array<double, 7> v{};

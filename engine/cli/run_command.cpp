@@ -71,7 +71,7 @@ void clearOutputs(const std::string& dir) {
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string n = e.path().filename().string();
     const bool output = n == "result.json" || n == "checkpoint.bin" || n == "profile.csv" || n == "energy.csv" ||
-                        n == "crater_history.csv" || n == "probes.csv" || n == "peak_acceleration.csv" ||
+                        n == "crater_history.csv" || n == "profile_history.csv" || n == "probes.csv" || n == "peak_acceleration.csv" ||
                         n == "attenuation.csv" || (n.rfind("snapshot_", 0) == 0 && e.path().extension() == ".vtu");
     if (output) fs::remove(e.path());
   }

@@ -10,8 +10,8 @@
 namespace crater {
 
 namespace {
-// Format 2: crater_history's samples carry the escaped particles' kinetic energy.
-constexpr char kMagic[8] = {'C', 'R', 'T', 'R', 'C', 'K', 'P', '2'};
+// Format 3: crater_history keeps the profile of every check.
+constexpr char kMagic[8] = {'C', 'R', 'T', 'R', 'C', 'K', 'P', '3'};
 constexpr uint64_t kEndMarker = 0x454e44434b50ULL;
 }  // namespace
 

@@ -23,6 +23,17 @@ json fitJson(const analysis::PowerLawFit& f) {
           {"se_log10_coefficient", f.se_log10_coefficient}, {"exponent", f.exponent},
           {"se_exponent", f.se_exponent}, {"n", f.n}};
 }
+/// A power-law fit stored under `key` of j; false (f unchanged) when there is none.
+bool readPowerLaw(const json& j, const char* key, analysis::PowerLawFit& f) {
+  if (!j.is_object() || !j.contains(key)) return false;
+  const json& o = j[key];
+  get(o, "log10_coefficient", f.log10_coefficient);
+  get(o, "se_log10_coefficient", f.se_log10_coefficient);
+  get(o, "exponent", f.exponent);
+  get(o, "se_exponent", f.se_exponent);
+  get(o, "n", f.n);
+  return true;
+}
 void putFit(json& j, const AttenuationFit& f) {
   if (!f.fitted) return;
   j["alpha"] = f.alpha;
@@ -44,13 +55,23 @@ json diagnosticsJson(const DiagnosticsResult& d) {
   for (const auto& p : d.probes)
     probes.push_back({{"depth_m", p.depth}, {"distance_m", p.distance}, {"inside_target", p.inside},
                       {"peak_az_m_s2", p.peak_az}, {"t_peak_az_s", p.t_peak_az}, {"peak_ar_m_s2", p.peak_ar},
-                      {"first_motion", p.first_motion}, {"t_first_motion_s", p.t_first_motion}});
+                      {"peak_az_filtered_m_s2", p.peak_az_filtered}, {"first_motion", p.first_motion}, {"t_first_motion_s", p.t_first_motion}});
   json out;
   out["probes"] = probes;
   const auto& pa = d.peak_acceleration;
-  json pk = {{"depth_m", pa.depth}, {"curve_columns", {"distance_m", "distance_over_R_rim", "peak_abs_az_m_s2"}},
-             {"curve", pa.curve}};
+  json pk = {{"depth_m", pa.depth},
+             {"curve_columns", {"distance_m", "distance_over_R_rim", "peak_abs_az_m_s2", "filtered_peak_abs_az_m_s2"}},
+             {"curve", pa.curve}, {"bandwidth_hz", pa.bandwidth}};
   if (pa.fitted) pk["fit"] = fitJson(pa.fit);
+  if (pa.filtered_fitted) {
+    pk["filtered_fit"] = fitJson(pa.filtered_fit);
+    pk["filtered_at_rim_m_s2"] = pa.filtered_at_rim;
+  }
+  if (pa.fitted_cm) {
+    pk["fit_cm_from_m"] = pa.fit_cm_from;
+    pk["fit_cm"] = fitJson(pa.fit_cm);
+    pk["filtered_fit_cm"] = fitJson(pa.filtered_fit_cm);
+  }
   out["peak_vertical_acceleration"] = pk;
   json att = {{"arrived", d.attenuation.arrived}, {"t_arrival_s", d.attenuation.t_arrival}, {"P0_pa", d.P0},
               {"c_s0_m_s", d.cs0}, {"particles", d.attenuation.particles}};
@@ -76,21 +97,28 @@ DiagnosticsResult readDiagnostics(const json& j) {
     ProbeSummary s;
     get(p, "depth_m", s.depth); get(p, "distance_m", s.distance); get(p, "inside_target", s.inside);
     get(p, "peak_az_m_s2", s.peak_az); get(p, "t_peak_az_s", s.t_peak_az); get(p, "peak_ar_m_s2", s.peak_ar);
+    s.peak_az_filtered = kMissing;
+    get(p, "peak_az_filtered_m_s2", s.peak_az_filtered);
     get(p, "first_motion", s.first_motion); get(p, "t_first_motion_s", s.t_first_motion);
     d.probes.push_back(s);
   }
   const json& pk = sub(j, "peak_vertical_acceleration");
   get(pk, "depth_m", d.peak_acceleration.depth);
-  get(pk, "curve", d.peak_acceleration.curve);
-  if (pk.is_object() && pk.contains("fit")) {
-    const json& f = pk["fit"];
-    d.peak_acceleration.fitted = true;
-    get(f, "log10_coefficient", d.peak_acceleration.fit.log10_coefficient);
-    get(f, "se_log10_coefficient", d.peak_acceleration.fit.se_log10_coefficient);
-    get(f, "exponent", d.peak_acceleration.fit.exponent);
-    get(f, "se_exponent", d.peak_acceleration.fit.se_exponent);
-    get(f, "n", d.peak_acceleration.fit.n);
+  PeakAccelerationResult& pa = d.peak_acceleration;
+  for (const auto& row : sub(pk, "curve")) {  // 3 columns before the filtered peak was recorded
+    std::array<double, 4> c{kMissing, kMissing, kMissing, kMissing};
+    for (size_t k = 0; k < row.size() && k < 4; ++k) c[k] = row[k].is_number() ? row[k].get<double>() : kMissing;
+    pa.curve.push_back(c);
   }
+  pa.bandwidth = kMissing;
+  pa.filtered_at_rim = kMissing;
+  get(pk, "bandwidth_hz", pa.bandwidth);
+  get(pk, "filtered_at_rim_m_s2", pa.filtered_at_rim);
+  get(pk, "fit_cm_from_m", pa.fit_cm_from);
+  pa.fitted = readPowerLaw(pk, "fit", pa.fit);
+  pa.filtered_fitted = readPowerLaw(pk, "filtered_fit", pa.filtered_fit);
+  pa.fitted_cm = readPowerLaw(pk, "fit_cm", pa.fit_cm);
+  readPowerLaw(pk, "filtered_fit_cm", pa.filtered_fit_cm);
   const json& att = sub(j, "attenuation");
   get(att, "arrived", d.attenuation.arrived); get(att, "t_arrival_s", d.attenuation.t_arrival);
   get(att, "particles", d.attenuation.particles); get(att, "P0_pa", d.P0); get(att, "c_s0_m_s", d.cs0);
@@ -173,7 +201,12 @@ json craterJson(const RunResult& r) {
   const CraterMetrics& c = r.crater;
   json j = {{"rim_radius_m", c.rim_radius}, {"depth_m", c.depth}, {"rim_height_m", c.rim_height},
             {"floor_m", c.floor_z}, {"rim_found", c.found}, {"apparent_found", c.apparent_found},
-            {"apparent_radius_m", c.apparent_radius}, {"apparent_volume_m3", c.apparent_volume}};
+            {"apparent_radius_m", c.apparent_radius}, {"apparent_volume_m3", c.apparent_volume},
+            {"rim_radius_se_m", c.rim_radius_se}, {"depth_se_m", c.depth_se}, {"rim_located", c.rim_located},
+            {"fit_window_m", c.fit_window}, {"rim_radius_bin_m", c.rim_radius_bin}, {"depth_bin_m", c.depth_bin}};
+  if (r.drift.known)
+    j["drift"] = {{"window_s", r.drift.window_s}, {"rim_radius_m", r.drift.rim_radius}, {"depth_m", r.drift.depth},
+                  {"apparent_radius_m", r.drift.apparent_radius}, {"apparent_volume_m3", r.drift.apparent_volume}};
   if (r.has_planform) {
     const CraterPlanform& p = r.planform;
     j["planform"] = {{"found", p.found}, {"downrange_m", p.downrange}, {"crossrange_m", p.crossrange},
@@ -212,6 +245,13 @@ void readCrater(const json& j, RunResult& r) {
   get(j, "rim_radius_m", c.rim_radius); get(j, "depth_m", c.depth); get(j, "rim_height_m", c.rim_height);
   get(j, "floor_m", c.floor_z); get(j, "rim_found", c.found); get(j, "apparent_found", c.apparent_found);
   get(j, "apparent_radius_m", c.apparent_radius); get(j, "apparent_volume_m3", c.apparent_volume);
+  c.rim_radius_se = c.depth_se = c.fit_window = c.rim_radius_bin = c.depth_bin = kMissing;
+  get(j, "rim_radius_se_m", c.rim_radius_se); get(j, "depth_se_m", c.depth_se); get(j, "rim_located", c.rim_located);
+  get(j, "fit_window_m", c.fit_window); get(j, "rim_radius_bin_m", c.rim_radius_bin); get(j, "depth_bin_m", c.depth_bin);
+  const json& dr = sub(j, "drift");
+  r.drift.known = dr.is_object();
+  get(dr, "window_s", r.drift.window_s); get(dr, "rim_radius_m", r.drift.rim_radius); get(dr, "depth_m", r.drift.depth);
+  get(dr, "apparent_radius_m", r.drift.apparent_radius); get(dr, "apparent_volume_m3", r.drift.apparent_volume);
   const json& p = sub(j, "planform");
   r.has_planform = p.is_object();
   get(p, "found", r.planform.found); get(p, "downrange_m", r.planform.downrange);

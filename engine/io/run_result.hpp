@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "measure/column_collapse.hpp"
+#include "measure/crater_history.hpp"
 #include "measure/crater_profile.hpp"
 #include "measure/diagnostics.hpp"
 
@@ -76,6 +77,7 @@ struct RunResult {
   std::string engine_version, engine_commit;
   nlohmann::json scene;        ///< the resolved scene (Scene::resolved)
   CraterMetrics crater;
+  CraterDrift drift;           ///< the crater's change over the last window of checks
   bool has_planform = false;   ///< 3d runs
   CraterPlanform planform;
   ProjectileResult projectile;

@@ -207,13 +207,14 @@ void Simulation::craterCheck() {
   // reproduced bit for bit). A run without it gets a throw-away evaluator: rebuilding ev_'s
   // neighbour lists at other moments would change its round-off, and so its chaotic ejecta.
   CraterMetrics c;
+  SurfaceProfile profile;
   if (scene_.run.auto_end) {
-    c = crater(ev_, nullptr);
+    c = crater(ev_, &profile);
   } else {
     RateEvaluator measure(cfg_, materials_);
-    c = crater(measure, nullptr);
+    c = crater(measure, &profile);
   }
-  history_.record(t_, c, kinetic_fraction, impact > 0 ? ke_escaped / impact : 0.0, scene_.h);
+  history_.record(t_, c, profile, kinetic_fraction, impact > 0 ? ke_escaped / impact : 0.0);
 }
 
 long Simulation::escapedParticles() const {
@@ -240,6 +241,11 @@ ProfileOptions Simulation::profileOptions() const {
   o.min_neighbours = int(0.25 * bulk);
   o.max_gap = 2.0 * scene_.h;
   o.rings = scene_.geometry == Geometry::RZ;
+  // An impact's crater is measured on the interpolated free surface; a column released on a
+  // floor keeps its deposit's particle tops (column_collapse.hpp).
+  if (scene_.projectile.present) o.support = scene_.support;
+  o.mirror_x = scene_.symmetry_x;
+  o.mirror_y = scene_.symmetry_y;
   return o;
 }
 

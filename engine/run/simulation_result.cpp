@@ -40,6 +40,7 @@ RunResult Simulation::makeResult(const CraterMetrics& cm, const SurfaceProfile& 
   res.engine_commit = kCommit;
   res.scene = scene_.resolved();
   res.crater = cm;
+  res.drift = history_.drift();
   if (scene_.geometry == Geometry::ThreeD) {
     double level = 0.0;
     int cnt = 0;
@@ -119,6 +120,7 @@ NamedTables Simulation::outputTables(const SurfaceProfile& fin) const {
   t.emplace_back("energy.csv", energy_.table());
   // The crater as it formed (the automatic end's data), to see when and how it stopped growing.
   t.emplace_back("crater_history.csv", history_.table());
+  t.emplace_back("profile_history.csv", history_.profileTable());
   for (auto& d : diag_.tables()) t.push_back(std::move(d));
   return t;
 }
