@@ -19,6 +19,7 @@ void ImpactDiagnostics::configure(const Scene& s, const Material& target, const 
   const TargetSpec& T = s.target;
   fit_limit_ = (T.shape == TargetShape::Box ? 0.5 * std::min(T.size_x, T.size_y) : T.radius) - wall - 2.0 * s.h;
   probes_.configure(s, ev.kernel(), cs0_);
+  peak_acceleration_.configure(s.h, s.diagnostics.accelerometer_bandwidth);
   attenuation_.configure(s, P0_, wall);
   core_ = CorePressure(r_p);
 }
@@ -29,14 +30,14 @@ void ImpactDiagnostics::start(const Particles& P, const RateEvaluator& ev) {
   ev.computeEos(P, eos);
   strike_.p0 = eos.p;
   probes_.start();
-  peak_acceleration_.start(P.size());
+  peak_acceleration_.start(strike_);
   attenuation_.start(P.size());
   core_.start();
 }
 
 void ImpactDiagnostics::afterStep(double t, const Particles& P, const Rates& r, const RateEvaluator& ev) {
   if (!enabled_) return;
-  peak_acceleration_.afterStep(P, r);
+  peak_acceleration_.afterStep(t, P, r);
   probes_.afterStep(t, P, r);
   core_.afterStep(t, P, ev.materials());
   attenuation_.afterStep(t, P, ev.materials(), strike_);
@@ -45,7 +46,7 @@ void ImpactDiagnostics::afterStep(double t, const Particles& P, const Rates& r, 
 void ImpactDiagnostics::afterParticleSteps(double t, const Particles& P, const Rates& r, const RateEvaluator& ev,
                                            const std::vector<uint32_t>& finished) {
   if (!enabled_) return;
-  peak_acceleration_.afterStep(P, r, &finished);
+  peak_acceleration_.afterStep(t, P, r, &finished);
   core_.afterStep(t, P, ev.materials(), &finished);
   attenuation_.updatePeaks(P, ev.materials(), strike_, &finished);
 }
@@ -56,7 +57,7 @@ DiagnosticsResult ImpactDiagnostics::finish(const CraterMetrics& crater) const {
   d.cs0 = cs0_;
   if (!enabled_) return d;
   d.probes = probes_.summary();
-  d.peak_acceleration = peak_acceleration_.finish(crater, strike_, h_, fit_limit_);
+  d.peak_acceleration = peak_acceleration_.finish(crater, strike_, fit_limit_);
   d.attenuation = attenuation_.attenuation();
   d.peak_pressure = attenuation_.peakPressure(strike_, fit_limit_);
   d.core = core_.result();

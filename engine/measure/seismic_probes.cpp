@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "measure/low_pass.hpp"
 #include "measure/strike_state.hpp"
 
 namespace crater {
@@ -17,6 +18,7 @@ void SeismicProbes::configure(const Scene& s, const GaussianKernel& kernel, doub
   const double out_interval = s.run.end_time / 2000.0;
   interval_ = s.diagnostics.probe_interval > 0 ? s.diagnostics.probe_interval : std::min(out_interval, 0.5 * s.h / vp0);
   output_every_ = s.diagnostics.probe_interval > 0 ? 1 : std::max<long>(1, std::lround(out_interval / interval_));
+  bandwidth_ = s.diagnostics.accelerometer_bandwidth;
   probes_.clear();
   for (double d : s.diagnostics.probe_depths)
     for (double r : s.diagnostics.probe_distances) probes_.push_back(Probe{d, r, {}, {}, 0});
@@ -74,6 +76,8 @@ std::vector<ProbeSummary> SeismicProbes::summary() const {
       s.peak_az = pr.az[k];
       s.t_peak_az = t_samples_[k];
     }
+    for (double v : lowPass(t_samples_, pr.az, bandwidth_))
+      if (std::abs(v) > std::abs(s.peak_az_filtered)) s.peak_az_filtered = v;
     for (size_t i = 0; i < pr.az.size(); ++i)
       if (std::abs(pr.az[i]) > 0.1 * std::abs(pr.az[k]) && pr.az[k] != 0.0) {
         s.first_motion = pr.az[i] > 0 ? "up" : "down";

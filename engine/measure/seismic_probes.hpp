@@ -18,6 +18,8 @@ struct ProbeSummary {
   double depth = 0.0, distance = 0.0;  ///< [m]
   bool inside = false;                  ///< a target particle was ever within the kernel's reach
   double peak_az = 0.0, t_peak_az = 0.0, peak_ar = 0.0;  ///< signed peaks [m/s^2], time [s]
+  /// The signed peak a_z as an accelerometer of the scene's bandwidth records it (low_pass.hpp).
+  double peak_az_filtered = 0.0;
   std::string first_motion = "none";   ///< up | down | none: the first sample above 10% of the peak
   double t_first_motion = 0.0;
 };
@@ -46,6 +48,7 @@ class SeismicProbes {
  private:
   GaussianKernel kernel_{1.0, 2.0, 3};
   double interval_ = 1e-5;
+  double bandwidth_ = 1e4;  ///< the accelerometer's -3 dB bandwidth [Hz]
   long output_every_ = 1;  ///< probes.csv keeps every this many samples
   std::vector<Probe> probes_;
   std::vector<double> t_samples_;

@@ -54,6 +54,10 @@ nlohmann::json Scene::resolved() const {
   else
     j["projectile"] = nullptr;
   j["resolution"] = {{"h", h}, {"support", support}};
+  if (jitter > 0.0) {  // only where given: the ids of unjittered scenes stay
+    j["resolution"]["jitter"] = jitter;
+    j["resolution"]["seed"] = seed;
+  }
   j["gravity"] = gravity;
   j["viscosity"] = {{"alpha", alpha}, {"beta", beta}};
   // "target" only where it was chosen, so that every other scene keeps its canonical text (and
@@ -70,6 +74,8 @@ nlohmann::json Scene::resolved() const {
   j["run"] = r;
   j["diagnostics"] = {{"probe_depths", diagnostics.probe_depths}, {"probe_distances", diagnostics.probe_distances},
                       {"probe_interval", diagnostics.probe_interval}};
+  if (diagnostics.accelerometer_bandwidth != 1e4)  // only where given: ids stay
+    j["diagnostics"]["accelerometer_bandwidth"] = diagnostics.accelerometer_bandwidth;
   if (source.contains("materials")) j["materials"] = source["materials"];
   return j;
 }

@@ -70,6 +70,9 @@ struct DiagnosticsSpec {
   std::vector<double> probe_depths = {0.005, 0.025};
   std::vector<double> probe_distances = {0.05, 0.07, 0.09};
   double probe_interval = 0.0;  ///< sampling interval [s] (0: min(end_time / 2000, h / (2 V_p(P_0))))
+  /// The -3 dB bandwidth [Hz] of the accelerometer whose record the filtered peaks stand for
+  /// (measure/low_pass.hpp): 10 kHz, the usable range of a small piezoelectric accelerometer.
+  double accelerometer_bandwidth = 1e4;
 };
 
 struct Scene {
@@ -84,6 +87,12 @@ struct Scene {
   ProjectileSpec projectile;
   double h = 0.00258;
   double support = 2.0;     ///< kernel cut-off in units of h
+  /// resolution.jitter: each moving target particle starts displaced from its lattice point by
+  /// up to this fraction of h along each axis (uniform, before the settling), so that replicates
+  /// with other resolution.seed values differ in every particle's packing, not only in one
+  /// body's round-off (docs/validation.md, replicates). 0, the published lattice, by default.
+  double jitter = 0.0;
+  long seed = 0;            ///< resolution.seed: which jitter (a replicate's member number)
   double gravity = 9.8;
   double alpha = 1.0, beta = 2.0;
   bool kernel_correction = true;

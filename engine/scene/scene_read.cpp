@@ -142,6 +142,7 @@ void readDiagnostics(ObjectReader& root, Scene& s) {
   lengths("probe_depths", s.diagnostics.probe_depths);
   lengths("probe_distances", s.diagnostics.probe_distances);
   s.diagnostics.probe_interval = d.number("probe_interval", 0.0, 0.0, 1.0);
+  s.diagnostics.accelerometer_bandwidth = d.number("accelerometer_bandwidth", 1e4, 1.0, 1e8);
   d.finish();
 }
 
@@ -176,6 +177,8 @@ Scene readScene(const nlohmann::json& j) {
     auto r = root.object("resolution");
     s.h = r.number("h", 0.0, 10.0, false, true);
     s.support = r.number("support", 2.0, 1.0, 5.0);
+    s.jitter = r.number("jitter", 0.0, 0.0, 0.25);
+    s.seed = r.integer("seed", 0, 0, 2147483647);
     r.finish();
   }
   s.gravity = root.number("gravity", 9.8, 0.0, 1000.0);

@@ -1,6 +1,7 @@
 #include "scene/setup.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 #include "scene/lattice.hpp"
 #include "util/config_reader.hpp"
@@ -26,6 +27,22 @@ bool outsideContainer(const TargetSpec& T, const Vec3& x) {
 
 double wallThickness(const Scene& s) { return std::max(s.target.shell, s.h); }
 
+namespace {
+/// SplitMix64 (Steele, Lea & Flood 2014): a counter-based generator, so particle n's jitter
+/// depends only on (seed, n), whatever else is built or in which order threads run.
+uint64_t splitMix64(uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+/// Uniform in [-1, 1) from the n-th draw of stream `seed`.
+double jitterDraw(long seed, uint64_t n) {
+  const uint64_t bits = splitMix64(splitMix64(uint64_t(seed)) ^ (n * 0xd1b54a32d192ed03ULL));
+  return double(bits >> 11) * 0x1.0p-52 - 1.0;
+}
+}  // namespace
+
 void buildTarget(const Scene& s, const Material& m, Particles& P) {
   TargetSpec T = s.target;
   T.shell = wallThickness(s);
@@ -36,6 +53,7 @@ void buildTarget(const Scene& s, const Material& m, Particles& P) {
   const auto xs = latticeCoordinates(latticeAxis(half_x, h, rz || s.symmetry_x));
   const auto ys = rz ? std::vector<double>{0.0} : latticeCoordinates(latticeAxis(half_y, h, s.symmetry_y));
   const double rho0 = m.granular.rho0();
+  uint64_t draws = 0;  // the jitter's draw counter, in build order
   for (long k = 0;; ++k) {
     const double z = -(double(k) + 0.5) * h;
     if (-z > depth) break;
@@ -45,8 +63,15 @@ void buildTarget(const Scene& s, const Material& m, Particles& P) {
       for (double x : xs) {
         const Placement pl = classify(T, x, y, z);
         if (!pl.inside) continue;
-        const double mass = rz ? 2.0 * M_PI * x * rho * h * h : rho * h * h * h;
-        P.add(Vec3(x, y, z), Vec3::Zero(), rho, mass, kTargetMaterial, pl.fixed, kTarget);
+        Vec3 at(x, y, z);
+        if (s.jitter > 0.0 && !pl.fixed) {
+          // The wall stays on the lattice; a ring keeps the mass of its own radius.
+          at.x() += s.jitter * h * jitterDraw(s.seed, draws++);
+          at.z() += s.jitter * h * jitterDraw(s.seed, draws++);
+          if (!rz) at.y() += s.jitter * h * jitterDraw(s.seed, draws++);
+        }
+        const double mass = rz ? 2.0 * M_PI * at.x() * rho * h * h : rho * h * h * h;
+        P.add(at, Vec3::Zero(), rho, mass, kTargetMaterial, pl.fixed, kTarget);
       }
     }
   }
