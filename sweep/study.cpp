@@ -122,7 +122,7 @@ std::vector<Axis> readAxes(const json& j, const std::string& where) {
   return axes;
 }
 
-/// `"replicates": N` or `{"count": N, "field": "a.b", "step": s}` (field and step optional).
+/// `"replicates": N`, `{"count": N, "jitter": a}` or `{"count": N, "field": "a.b", "step": s}`.
 Replicates readReplicates(const json& j, const std::string& where) {
   Replicates r;
   const std::string range = "an integer in [1, " + std::to_string(kMaxReplicates) + "]";
@@ -135,12 +135,24 @@ Replicates readReplicates(const json& j, const std::string& where) {
     r.count = count(j, where);
     return r;
   }
-  if (!j.is_object()) throw SceneError(where + ": expected " + range + " or an object with count, field, step");
+  if (!j.is_object())
+    throw SceneError(where + ": expected " + range + " or an object with count and jitter, or count, field, step");
   for (auto it = j.begin(); it != j.end(); ++it)
-    if (it.key() != "count" && it.key() != "field" && it.key() != "step")
-      throw SceneError(sub(where, it.key()) + ": unknown field (expected count, field, step)");
+    if (it.key() != "count" && it.key() != "field" && it.key() != "step" && it.key() != "jitter")
+      throw SceneError(sub(where, it.key()) + ": unknown field (expected count, jitter, field, step)");
   if (!j.contains("count")) throw SceneError(sub(where, "count") + ": required, " + range);
   r.count = count(j["count"], sub(where, "count"));
+  const bool field_kind = j.contains("field") || j.contains("step");
+  if (field_kind && j.contains("jitter"))
+    throw SceneError(sub(where, "jitter") + ": give either jitter (the lattice) or field and step (one value), not both");
+  if (j.contains("jitter")) {
+    const json& a = j["jitter"];
+    if (!a.is_number() || !(a.get<double>() > 0.0) || a.get<double>() > 0.25)
+      throw SceneError(sub(where, "jitter") + ": expected a number in (0, 0.25] (the lattice jitter in units of h)");
+    r.jitter = a.get<double>();
+  }
+  if (!field_kind) return r;
+  r.kind = Replicates::Kind::Field;
   if (j.contains("field")) {
     if (!j["field"].is_string()) throw SceneError(sub(where, "field") + ": expected a scene field path (e.g. projectile.speed)");
     r.field = j["field"].get<std::string>();
@@ -301,7 +313,13 @@ json blockScene(const StudySpec& s, const Block& b, size_t gi, size_t zi, const 
   return scene;
 }
 
-/// The replicate members of one point (member 0 is the point itself: same scene, same id),
+/// A jitter replicate's scene: member k draws its lattice jitter from seed k.
+json withSeed(json scene, int k, const std::string& where) {
+  setFieldByPath(scene, "resolution.seed", json(k), where);
+  return scene;
+}
+
+/// The replicate members of one point (field kind: member 0 is the point itself, same id),
 /// appended to out unless already there (shared by two blocks, or collapsed by --set).
 void addMembers(const StudySpec& s, size_t bi, const json& scene, const json& coords, const std::string& where,
                 std::vector<StudyPoint>& out, std::map<std::string, size_t>& index) {
@@ -316,28 +334,34 @@ void addMembers(const StudySpec& s, size_t bi, const json& scene, const json& co
       throw SceneError(where + at + ": " + e.what());
     }
   };
-  const json resolved = parsed(scene);
   const Replicates& rep = b.has_replicates ? b.replicates : s.replicates;
   const std::string rep_where = s.file + ": " + (b.has_replicates ? "blocks[" + std::to_string(bi) + "]." : "") + "replicates";
+  const bool jitter = rep.count > 1 && rep.kind == Replicates::Kind::Jitter;
+  json base = scene;
+  if (jitter && !(valueAt(parsed(scene), "resolution").value("jitter", 0.0) > 0.0))
+    setFieldByPath(base, "resolution.jitter", json(rep.jitter), rep_where + ".jitter");
+  const json resolved = parsed(base);
   json base_value;
-  if (rep.count > 1) {
+  if (rep.count > 1 && !jitter) {
     base_value = valueAt(resolved, rep.field);
     if (!base_value.is_number())
       throw SceneError(rep_where + ".field: " + rep.field + " is not a number in the scene" + at +
                        " (replicates perturb a numeric field, e.g. projectile.speed)");
   }
   std::set<std::string> member_ids;
-  const std::string first_id = pointId(resolved);
+  const std::string first_id = pointId(jitter ? parsed(withSeed(base, 0, rep_where)) : resolved);
   for (int k = 0; k < rep.count; ++k) {
     StudyPoint p;
-    if (k == 0) {
+    if (jitter) {
+      p.scene = parsed(withSeed(base, k, rep_where));
+    } else if (k == 0) {
       p.scene = resolved;
     } else {
-      json member = scene;
+      json member = base;
       setFieldByPath(member, rep.field, json(base_value.get<double>() + double(k) * rep.step), rep_where);
       p.scene = parsed(member);
     }
-    p.id = k == 0 ? first_id : pointId(p.scene);
+    p.id = pointId(p.scene);
     p.coords = coords;
     if (rep.count > 1) {
       p.coords["replicate"] = k;

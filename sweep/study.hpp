@@ -13,17 +13,21 @@
 ///       "zip":  { "projectile.speed": [100, 200], "run.end_time": [0.3, 0.2] },  // lock-step
 ///       "set":  { "target.poisson": 0.25 } }                 // fields fixed in this block
 ///   ],
-///   "replicates": 8 | { "count": 8, "field": "projectile.speed", "step": 1e-12 },
+///   "replicates": 8 | { "count": 8, "jitter": 0.05 }
+///               | { "count": 8, "field": "projectile.speed", "step": 1e-12 },
 ///                                            // optional, also per block: each point N times
 ///   "max_attempts": 3,                       // failed attempts before a point is left failed
 ///   "max_points": 100000                     // more points are refused before expanding
 /// }
 ///
-/// Replicates: member k of a point has `field` raised by k x `step` (k = 0 .. count-1), so it
-/// follows another, equally valid round-off history of the same scene. Member 0 is the point
-/// itself (same id, so adding replicates to a study that has run keeps its results). A coarse
-/// rim scatters by ~10% from run to run (docs/validation.md); `sweep report --table ensemble`
-/// gives each point's members' mean, spread and standard error.
+/// Replicates, "jitter" kind (the default): every member starts from the lattice jittered by
+/// `jitter` x h (resolution.jitter; the scene's own when it gives one), member k with
+/// resolution.seed = k, so each member's sand is packed differently in every particle. "field"
+/// kind (`field` or `step` given): member k has `field` raised by k x `step`, another round-off
+/// history of the same scene; member 0 is then the point itself. A single perturbed body's
+/// round-off understates the scatter between builds several-fold (docs/validation.md,
+/// replicates). `sweep report --table ensemble` gives each point's members' mean, spread and
+/// standard error.
 #include <string>
 #include <vector>
 #include <nlohmann/json.hpp>
@@ -38,8 +42,13 @@ struct Axis {
 /// Perturbed copies of each point (see the file comment).
 struct Replicates {
   int count = 1;
+  enum class Kind { Jitter, Field } kind = Kind::Jitter;
+  /// Jitter kind: the lattice jitter in units of h (docs/validation.md measures the scatter it
+  /// gives against the scatter between builds).
+  double jitter = kDefaultJitter;
+  static constexpr double kDefaultJitter = 0.05;
   std::string field = "projectile.speed";
-  double step = 1e-12;  ///< the default: about 70 ulps of a 100 m/s speed
+  double step = 1e-12;  ///< field kind: about 70 ulps of a 100 m/s speed
 };
 
 struct Block {

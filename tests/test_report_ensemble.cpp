@@ -219,3 +219,33 @@ TEST(ReportScaling, FitsTheApparentRadiusToo) {
   EXPECT_NE(t.rows[0][col("k_seismic")].find("(3)"), std::string::npos);
   EXPECT_EQ(t.rows[0][col("a_z_rim_m_s2")], "1e+04");
 }
+
+TEST(ReportPorosityPoisson, PoolsEachCellAndMarksTheNeighboursThatDifferAt2Sigma) {
+  // Three cells of one Poisson ratio, three members each: porosity 0.3 and 0.4 differ by 10
+  // standard errors, 0.4 and 0.5 by less than one.
+  auto cell = [](double porosity, const std::vector<double>& R_cm) {
+    std::vector<PointData> out;
+    const std::string of = "cell" + std::to_string(porosity);
+    for (size_t k = 0; k < R_cm.size(); ++k) {
+      PointData p = member(of + std::to_string(k), of, int(k), "rz", R_cm[k], 1.0);
+      p.coords["target.porosity"] = porosity;
+      p.scene["target"]["porosity"] = porosity;
+      p.scene["target"]["poisson"] = 0.25;
+      out.push_back(p);
+    }
+    return out;
+  };
+  std::vector<PointData> pts;
+  for (auto&& c : {cell(0.3, {5.0, 5.1, 4.9}), cell(0.4, {6.0, 6.1, 5.9}), cell(0.5, {6.05, 6.15, 5.95})})
+    pts.insert(pts.end(), c.begin(), c.end());
+  const Table t = reportTable("porosity-poisson", pts);
+  auto col = [&](const std::string& n) { return size_t(std::find(t.header.begin(), t.header.end(), n) - t.header.begin()); };
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_EQ(t.rows[0][col("members")], "3");
+  EXPECT_EQ(t.rows[0][col("R_rim_cm")], "5.000 ± 0.058");
+  EXPECT_EQ(t.rows[0][col("R_rim_vs_previous")], "");
+  // (6.0 - 5.0) / hypot(0.0577, 0.0577) = 12.2 sigma: resolved.
+  EXPECT_EQ(t.rows[1][col("R_rim_vs_previous")], "+20.0% (12.2 sigma) *");
+  // 0.05 / 0.0816 = 0.6 sigma: not resolved, no mark.
+  EXPECT_EQ(t.rows[2][col("R_rim_vs_previous")], "+0.8% (0.6 sigma)");
+}

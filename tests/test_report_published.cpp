@@ -43,9 +43,9 @@ TEST(ReportPublished, OursBesideThePublishedRunsWithTheDifference) {
   EXPECT_EQ(glass[col("d_c_diff")], "+0%");
   EXPECT_EQ(quartz[col("run")], "5");
   EXPECT_EQ(quartz[col("runs")], "2");
-  EXPECT_EQ(quartz[col("R_rim_cm")], "5.20");  // the two replicates' mean
+  EXPECT_EQ(quartz[col("R_rim_cm")], "5.20 ± 0.20");  // the two replicates' mean ± se
   EXPECT_EQ(quartz[col("R_rim_diff")], "+11%");
-  EXPECT_EQ(quartz[col("d_c_cm")], "3.25");
+  EXPECT_EQ(quartz[col("d_c_cm")], "3.25 ± 0.25");
   EXPECT_EQ(quartz[col("d_c_diff")], "+30%");
   EXPECT_EQ(quartz[col("alpha_pub")], "2.48");
   EXPECT_EQ(quartz[col("alpha")], "");  // no attenuation fit in these results

@@ -23,16 +23,20 @@ StudySpec load(const fs::path& dir, const std::string& text, std::vector<std::st
 }  // namespace
 
 TEST(StudyExpansion, UnionOfBlocksRunsASharedPointOnce) {
-  // The porosity/Poisson study of the issue: 3 + 4 points, (0.4, 0.25) in both blocks.
+  // The porosity/Poisson study of the issue: 3 + 4 cells, (0.4, 0.25) in both blocks, 3
+  // replicates of each: 18 points.
   const StudySpec s = loadStudy(std::string(CRATERLAB_SOURCE_DIR) + "/studies/porosity_poisson.json");
   const auto pts = expandStudy(s);
-  ASSERT_EQ(pts.size(), 6u);
+  ASSERT_EQ(pts.size(), 18u);
   std::set<std::pair<double, double>> combos;
   for (const auto& p : pts)
     combos.insert({p.scene["target"]["porosity"].get<double>(), p.scene["target"]["poisson"].get<double>()});
   const std::set<std::pair<double, double>> want = {{0.3, 0.25}, {0.4, 0.25}, {0.5, 0.25},
                                                     {0.4, 0.027}, {0.4, 0.1}, {0.4, 0.4}};
   EXPECT_EQ(combos, want);
+  std::set<std::string> ensembles;
+  for (const auto& p : pts) ensembles.insert(p.coords["replicate_of"].get<std::string>());
+  EXPECT_EQ(ensembles.size(), 6u);
   EXPECT_EQ(s.axisFields(), (std::vector<std::string>{"target.porosity", "target.poisson"}));
 }
 
@@ -89,11 +93,11 @@ TEST(StudyExpansion, StrictJsonRefusesDuplicateKeys) {
   EXPECT_NO_THROW(parseStrictJson(R"({"a": {"b": 1}, "c": {"b": 2}, "d": [{"b": 1}, {"b": 2}]})", "x"));
 }
 
-TEST(StudyExpansion, ReplicatesPerturbTheFieldAndKeepMemberZeroAsThePoint) {
+TEST(StudyExpansion, FieldReplicatesPerturbTheFieldAndKeepMemberZeroAsThePoint) {
   const fs::path d = scratchDir("replicates");
   const std::string base = R"({ "name": "g", "base": )" + smallImpactScene().dump() + R"(, "grid": { "projectile.speed": [100, 200] })";
   const auto plain = expandStudy(load(d, base + " }"));
-  const auto reps = expandStudy(load(d, base + R"(, "replicates": 3 })"));
+  const auto reps = expandStudy(load(d, base + R"(, "replicates": { "count": 3, "field": "projectile.speed" } })"));
   ASSERT_EQ(plain.size(), 2u);
   ASSERT_EQ(reps.size(), 6u);
   for (size_t g = 0; g < 2; ++g) {
@@ -120,6 +124,38 @@ TEST(StudyExpansion, ReplicatesPerturbTheFieldAndKeepMemberZeroAsThePoint) {
   fs::remove_all(d);
 }
 
+TEST(StudyExpansion, JitterReplicatesAreTheDefaultAndDrawEachMembersLatticeFromItsOwnSeed) {
+  const fs::path d = scratchDir("replicates_jitter");
+  const std::string base = R"({ "name": "g", "base": )" + smallImpactScene().dump() + R"(, "grid": { "projectile.speed": [100, 200] })";
+  const auto plain = expandStudy(load(d, base + " }"));
+  const auto reps = expandStudy(load(d, base + R"(, "replicates": 3 })"));
+  const auto wide = expandStudy(load(d, base + R"(, "replicates": { "count": 3, "jitter": 0.1 } })"));
+  ASSERT_EQ(reps.size(), 6u);
+  for (size_t g = 0; g < 2; ++g)
+    for (int k = 0; k < 3; ++k) {
+      const StudyPoint& p = reps[3 * g + size_t(k)];
+      EXPECT_EQ(p.coords["replicate"].get<int>(), k);
+      EXPECT_EQ(p.coords["replicate_of"].get<std::string>(), reps[3 * g].id);
+      EXPECT_EQ(p.scene["resolution"]["jitter"].get<double>(), Replicates::kDefaultJitter);
+      EXPECT_EQ(p.scene["resolution"]["seed"].get<long>(), k);
+      EXPECT_EQ(wide[3 * g + size_t(k)].scene["resolution"]["jitter"].get<double>(), 0.1);
+      // Everything else is the point's scene: the speed is not touched.
+      json same = p.scene, ref = plain[g].scene;
+      same["resolution"].erase("jitter");
+      same["resolution"].erase("seed");
+      EXPECT_EQ(same, ref);
+    }
+  // An unjittered scene has no jitter fields, so its id is what it was before they existed.
+  EXPECT_FALSE(plain[0].scene["resolution"].contains("jitter"));
+  // A scene that gives its own jitter keeps it; the replicates only vary the seed.
+  const auto own = expandStudy(load(d, base + R"(, "set": { "resolution.jitter": 0.02 }, "replicates": 2 })"));
+  EXPECT_EQ(own[1].scene["resolution"]["jitter"].get<double>(), 0.02);
+  EXPECT_EQ(own[1].scene["resolution"]["seed"].get<long>(), 1);
+  EXPECT_THROW(load(d, base + R"(, "replicates": { "count": 2, "jitter": 0.5 } })"), SceneError);
+  EXPECT_THROW(load(d, base + R"(, "replicates": { "count": 2, "jitter": 0.1, "step": 1e-12 } })"), SceneError);
+  fs::remove_all(d);
+}
+
 TEST(StudyExpansion, ABlocksReplicatesReplaceTheStudysAndMayPerturbAnotherField) {
   const fs::path d = scratchDir("replicates_block");
   const auto pts = expandStudy(load(d, R"({ "name": "g", "base": )" + smallImpactScene().dump() + R"(, "replicates": 2,
@@ -127,7 +163,8 @@ TEST(StudyExpansion, ABlocksReplicatesReplaceTheStudysAndMayPerturbAnotherField)
                 { "set": { "target.material": "quartz" }, "replicates": { "count": 3, "field": "target.porosity", "step": 0.01 } },
                 { "set": { "target.poisson": 0.3 }, "replicates": 1 } ] })"));
   ASSERT_EQ(pts.size(), 2u + 3u + 1u);
-  EXPECT_EQ(pts[1].scene["projectile"]["speed"].get<double>(), pts[0].scene["projectile"]["speed"].get<double>() + 1e-12);
+  EXPECT_EQ(pts[1].scene["resolution"]["seed"].get<long>(), 1);  // the study's replicates: jitter
+  EXPECT_FALSE(pts[2].scene["resolution"].contains("jitter"));  // the block's own: the field
   const double phi = pts[2].scene["target"]["porosity"].get<double>();
   EXPECT_EQ(pts[4].scene["target"]["porosity"].get<double>(), phi + 2 * 0.01);
   EXPECT_EQ(pts[4].coords["replicate_of"].get<std::string>(), pts[2].id);

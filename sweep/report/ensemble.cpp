@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 namespace crater::sweep {
@@ -33,7 +34,15 @@ std::vector<EnsembleGroup> ensembleGroups(const std::vector<PointData>& pts) {
       for (const auto& [k, v] : p.coords.items())
         if (k != "replicate" && k != "replicate_of")
           g.label += (g.label.empty() ? "" : ", ") + k + "=" + (v.is_string() ? v.get<std::string>() : v.dump());
-      if (g.label.empty()) g.label = runLabel(p);  // the point's fields are all in its block's set
+      if (g.label.empty()) {
+        // The point's fields are all in its block's set: the run's label, and the replicates'
+        // kind where blocks differ only in that (studies/replicate_kinds.json).
+        g.label = runLabel(p);
+        const auto& res = p.scene.contains("resolution") ? p.scene["resolution"] : nlohmann::json::object();
+        if (p.coords.contains("replicate_of"))
+          g.label += res.contains("jitter") ? ", jitter " + fmt(res["jitter"].get<double>()) + " h" : ", field replicates";
+        if (p.scene.contains("numerics") && p.scene["numerics"].value("time_steps", "") == "global") g.label += ", global steps";
+      }
       out.push_back(std::move(g));
     }
     out[at[key]].members.push_back(&p);
@@ -43,8 +52,14 @@ std::vector<EnsembleGroup> ensembleGroups(const std::vector<PointData>& pts) {
 
 GroupStats statsOf(const EnsembleGroup& g) {
   GroupStats s;
-  std::vector<double> steps, wall, t_end, R_app, V_app;
+  std::vector<double> steps, wall, t_end, R_app, V_app, k_f, k_fcm, a_f;
   for (const PointData* p : g.members) {
+    const PeakAccelerationResult& pk = p->result.diagnostics.peak_acceleration;
+    if (pk.filtered_fitted) {
+      k_f.push_back(pk.filtered_fit.exponent);
+      a_f.push_back(pk.filtered_at_rim);
+    }
+    if (pk.fitted_cm) k_fcm.push_back(pk.filtered_fit_cm.exponent);
     const CraterMetrics& c = p->result.crater;
     if (c.apparent_found) {
       R_app.push_back(100 * c.apparent_radius);
@@ -68,7 +83,27 @@ GroupStats statsOf(const EnsembleGroup& g) {
   s.t_end_ms = spread(t_end);
   s.R_app = spread(R_app);
   s.V_app = spread(V_app);
+  s.k_filtered = spread(k_f);
+  s.k_filtered_cm = spread(k_fcm);
+  s.a_rim_filtered = spread(a_f);
   return s;
+}
+
+std::string meanSe(const Spread& s, const char* f) {
+  return std::isfinite(s.se) ? pm(s.mean, s.se, f) : fmt(s.mean, f);
+}
+
+bool resolvedAt2Sigma(const Spread& a, const Spread& b) {
+  return std::abs(b.mean - a.mean) > 2.0 * std::hypot(a.se, b.se);
+}
+
+std::string difference(const Spread& a, const Spread& b) {
+  const double se = std::hypot(a.se, b.se);
+  if (!std::isfinite(se) || !(se > 0.0) || !std::isfinite(a.mean) || !std::isfinite(b.mean)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%+.1f%% (%.1f sigma)%s", 100.0 * (b.mean / a.mean - 1.0), (b.mean - a.mean) / se,
+                resolvedAt2Sigma(a, b) ? " *" : "");
+  return buf;
 }
 
 size_t distinctSpeeds(std::vector<double> v) {

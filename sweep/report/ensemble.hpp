@@ -31,10 +31,21 @@ struct GroupStats {
   std::vector<double> R_cm, d_cm;
   Spread R, d, steps, wall, t_end_ms;
   Spread R_app, V_app;  ///< the apparent crater (crater_profile.hpp), over the members that have one
+  /// The accelerometer's decay exponents (against distance / R_rim and in cm) and its peak at
+  /// the rim, over the members that fitted them.
+  Spread k_filtered, k_filtered_cm, a_rim_filtered;
   int found = 0;
   double energy_error_max = 0.0;
 };
 GroupStats statsOf(const EnsembleGroup& g);
+
+/// "mean ± se" of a spread (the mean alone for a group of one).
+std::string meanSe(const Spread& s, const char* f = "%.3f");
+/// How b differs from a: the change in percent and in standard errors of the difference, with
+/// " *" where it is resolved at 2 sigma (|b - a| > 2 sqrt(se_a^2 + se_b^2)); "" without both
+/// standard errors.
+std::string difference(const Spread& a, const Spread& b);
+bool resolvedAt2Sigma(const Spread& a, const Spread& b);
 
 /// Speeds that differ by more than 1e-6 of their size: the replicates of one point, whose
 /// speeds differ by k x 1e-12 m/s, are one speed, and a fit needs two.

@@ -35,6 +35,8 @@ struct Pool {
   }
   size_t n() const { return v.size(); }
   double value() const { return spread(v).mean; }
+  /// "mean ± se" with replicates, the mean alone otherwise.
+  std::string text(const char* f) const { return meanSe(spread(v), f); }
 };
 
 std::string percent(double ours, double theirs) {
@@ -69,8 +71,8 @@ Table publishedTable(const std::vector<PointData>& pts, const std::string&) {
     }
     if (R.n() == 0 && d.n() == 0 && a.n() == 0) continue;
     t.rows.push_back({std::to_string(pub.run), pub.sand, fmt(pub.v), std::to_string(std::max(R.n(), a.n())),
-                      fmt(pub.R_rim, "%.1f"), fmt(R.value(), "%.2f"), percent(R.value(), pub.R_rim),
-                      fmt(pub.d_c, "%.1f"), fmt(d.value(), "%.2f"), percent(d.value(), pub.d_c),
+                      fmt(pub.R_rim, "%.1f"), R.text("%.2f"), percent(R.value(), pub.R_rim),
+                      fmt(pub.d_c, "%.1f"), d.text("%.2f"), percent(d.value(), pub.d_c),
                       fmt(pub.alpha, "%.2f"), fmt(a.value(), "%.2f"), fmt(ap.value(), "%.2f"), fmt(pub.B, "%.2f"),
                       fmt(B.value(), "%.2f"), fmt(Bp.value(), "%.2f")});
   }

@@ -37,38 +37,39 @@ Table reportTable(const std::string& name, const std::vector<PointData>& pts, co
   throw SceneError("--table " + name + ": expected one of " + list);
 }
 
-namespace {
-}  // namespace
-
 Table runsTable(const std::vector<PointData>& pts, const std::string&) {
+  // One row per run. R_rim and d_c carry their fits' standard errors (one run's surface noise;
+  // "~" marks a crest too flat to locate); the seismic columns are the raw peak's decay against
+  // distance / R_rim, then the accelerometer's (filtered) peak at the rim and its decay against
+  // distance / R_rim and against distance in cm (docs/model.md 6; measure/peak_acceleration.hpp).
   Table t;
-  t.header = {"run", "geometry", "material", "v_imp_m_s", "R_rim_cm", "d_c_cm", "R_app_cm", "V_app_cm3", "alpha",
-              "B", "alpha_peak", "core_P_over_P0", "k_seismic", "a_z_rim_m_s2", "particles", "wall_s"};
+  t.header = {"run", "geometry", "material", "v_imp_m_s", "R_rim_cm", "d_c_cm", "R_app_cm", "V_app_cm3",
+              "R_app_drift_pct", "t_end_ms", "alpha", "B", "alpha_peak", "core_P_over_P0", "k_seismic",
+              "a_z_rim_m_s2", "a_z_rim_filtered_m_s2", "k_filtered", "k_cm", "k_filtered_cm", "particles", "wall_s"};
   for (const auto& p : pts) {
     const RunResult& r = p.result;
     const CraterMetrics& c = r.crater;
     const DiagnosticsResult& d = r.diagnostics;
     const double core = d.core.resolved ? d.core.peak / d.P0 : NAN;
     const PeakAccelerationResult& pk = d.peak_acceleration;
-    t.rows.push_back({p.id.substr(0, 8), geometryOf(p), materialOf(p), fmt(speedOf(p)), fmt(100 * c.rim_radius, "%.3f"),
-                      fmt(100 * c.depth, "%.3f"), c.apparent_found ? fmt(100 * c.apparent_radius, "%.3f") : "",
-                      c.apparent_found ? fmt(1e6 * c.apparent_volume, "%.2f") : "",
+    auto withSe = [&](double v, double se) {
+      const std::string flat = c.found && !c.rim_located && std::isfinite(c.rim_radius_se) ? " ~" : "";
+      return std::isfinite(se) ? pm(100 * v, 100 * se, "%.3f") + flat : fmt(100 * v, "%.3f");
+    };
+    const double drift = r.drift.known && c.apparent_radius > 0 ? 100 * r.drift.apparent_radius / c.apparent_radius : NAN;
+    auto k = [](bool fitted, const analysis::PowerLawFit& f) { return fitted ? pm(f.exponent, f.se_exponent) : ""; };
+    t.rows.push_back({p.id.substr(0, 8), geometryOf(p), materialOf(p), fmt(speedOf(p)), withSe(c.rim_radius, c.rim_radius_se),
+                      withSe(c.depth, c.depth_se), c.apparent_found ? fmt(100 * c.apparent_radius, "%.3f") : "",
+                      c.apparent_found ? fmt(1e6 * c.apparent_volume, "%.2f") : "", fmt(drift, "%+.2f"),
+                      fmt(1e3 * r.run.t_end_s, "%.0f"),
                       d.attenuation.fit.fitted ? fmt(d.attenuation.fit.alpha, "%.3f") : "",
                       d.attenuation.fit.fitted ? fmt(d.attenuation.fit.B, "%.3f") : "",
                       d.peak_pressure.fit.fitted ? fmt(d.peak_pressure.fit.alpha, "%.3f") : "", fmt(core, "%.4g"),
-                      pk.fitted ? pm(pk.fit.exponent, pk.fit.se_exponent) : "",
-                      pk.fitted ? fmt(pk.fit.coefficient(), "%.3g") : "", r.run.particles ? fmt(double(r.run.particles), "%.0f") : "", fmt(r.run.wall_s, "%.1f")});
+                      k(pk.fitted, pk.fit), pk.fitted ? fmt(pk.fit.coefficient(), "%.3g") : "",
+                      pk.filtered_fitted ? fmt(pk.filtered_at_rim, "%.3g") : "", k(pk.filtered_fitted, pk.filtered_fit),
+                      k(pk.fitted_cm, pk.fit_cm), k(pk.fitted_cm, pk.filtered_fit_cm),
+                      r.run.particles ? fmt(double(r.run.particles), "%.0f") : "", fmt(r.run.wall_s, "%.1f")});
   }
-  return t;
-}
-
-Table porosityPoissonTable(const std::vector<PointData>& pts, const std::string&) {
-  Table t;
-  t.header = {"material", "porosity", "poisson", "R_rim_cm", "d_c_cm"};
-  for (const auto& p : pts)
-    t.rows.push_back({materialOf(p), fmt(p.scene["target"]["porosity"].get<double>()),
-                      fmt(p.scene["target"]["poisson"].get<double>()), fmt(100 * p.result.crater.rim_radius, "%.3f"),
-                      fmt(100 * p.result.crater.depth, "%.3f")});
   return t;
 }
 
@@ -91,17 +92,23 @@ Table collapseTable(const std::vector<PointData>& pts, const std::string&) {
 
 Table ensembleTable(const std::vector<PointData>& pts, const std::string&) {
   // One row per point of the study, its replicate members pooled (study.hpp: "replicates").
+  // Means and standard errors in columns of their own, for scripts that read the CSV.
   Table t;
   t.header = {"point", "geometry", "members", "rim_found", "R_rim_mean_cm", "R_rim_sd_cm", "R_rim_se_cm",
               "R_rim_min_cm", "R_rim_max_cm", "d_c_mean_cm", "d_c_se_cm", "t_end_mean_ms", "energy_error_max",
-              "wall_s_mean", "R_app_mean_cm", "R_app_se_cm", "V_app_mean_cm3", "V_app_se_cm3"};
+              "wall_s_mean", "R_app_mean_cm", "R_app_se_cm", "V_app_mean_cm3", "V_app_se_cm3", "t_end_range_ms",
+              "k_filtered_mean", "k_filtered_se", "k_filtered_cm_mean", "k_filtered_cm_se", "a_z_rim_filtered_mean_m_s2",
+              "a_z_rim_filtered_se_m_s2"};
   for (const auto& g : ensembleGroups(pts)) {
     const GroupStats st = statsOf(g);
     t.rows.push_back({g.label, geometryOf(*g.members.front()), std::to_string(g.members.size()), std::to_string(st.found),
                       fmt(st.R.mean, "%.3f"), fmt(st.R.sd, "%.3f"), fmt(st.R.se, "%.3f"), fmt(st.R.min, "%.3f"),
                       fmt(st.R.max, "%.3f"), fmt(st.d.mean, "%.3f"), fmt(st.d.se, "%.3f"), fmt(st.t_end_ms.mean, "%.1f"),
                       fmt(st.energy_error_max, "%.3g"), fmt(st.wall.mean, "%.1f"), fmt(st.R_app.mean, "%.3f"),
-                      fmt(st.R_app.se, "%.3f"), fmt(st.V_app.mean, "%.2f"), fmt(st.V_app.se, "%.2f")});
+                      fmt(st.R_app.se, "%.3f"), fmt(st.V_app.mean, "%.2f"), fmt(st.V_app.se, "%.2f"),
+                      fmt(st.t_end_ms.max - st.t_end_ms.min, "%.0f"), fmt(st.k_filtered.mean, "%.3f"),
+                      fmt(st.k_filtered.se, "%.3f"), fmt(st.k_filtered_cm.mean, "%.3f"), fmt(st.k_filtered_cm.se, "%.3f"),
+                      fmt(st.a_rim_filtered.mean, "%.4g"), fmt(st.a_rim_filtered.se, "%.3g")});
   }
   return t;
 }
