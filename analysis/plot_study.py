@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Draw one figure of a craterlab study from the data `sweep plot` prepared from its database (JSON).
 
-Usage: plot_study.py DATA.json OUT.png. Only drawing happens here: the numbers (pi groups,
+Usage: plot_study.py DATA.json OUT [png|svg] (default png). Only drawing happens here: the numbers (pi groups,
 fits, sound speeds) come from the C++ analysis library through `sweep plot`, so that tables and
 figures cannot disagree. Needs Debian's python3-matplotlib (/usr/bin/python3).
 """
@@ -69,17 +69,30 @@ def peak_pressure(d, ax):
 
 
 def seismic(d, ax):
+    # The raw peak (every step's acceleration) and, where recorded, the accelerometer's: the
+    # same particles' velocity through a two-pole low-pass of the stated bandwidth.
     for r in d["runs"]:
         if not r["curve"]:
             continue
         q = [c[1] for c in r["curve"]]
         a = [c[2] for c in r["curve"]]
-        ax.loglog(q, a, "o-", ms=3, label=r["label"])
+        line, = ax.loglog(q, a, "o-", ms=3, lw=0.8, label=r["label"] + " (raw)")
         if "fit" in r:
             f = r["fit"]
             xs = [1.0, max(q)]
-            ax.loglog(xs, [f["coefficient"] * x ** f["exponent"] for x in xs], "--",
-                      label=f"fit exponent {f['exponent']:.2f}")
+            ax.loglog(xs, [f["coefficient"] * x ** f["exponent"] for x in xs], "--", color=line.get_color(),
+                      label=f"raw fit exponent {f['exponent']:.2f}")
+        filtered = [c[3] if len(c) > 3 else None for c in r["curve"]]
+        if any(v is not None for v in filtered):
+            ax.loglog(q, values(filtered), "s:", ms=2, color=line.get_color(),
+                      label=f"{r['label']} ({r.get('bandwidth_hz', 0) / 1e3:.0f} kHz accelerometer)")
+        if "filtered_fit" in r:
+            f = r["filtered_fit"]
+            xs = [1.0, max(q)]
+            ax.loglog(xs, [f["coefficient"] * x ** f["exponent"] for x in xs], "-.", color=line.get_color(),
+                      label=f"filtered fit exponent {f['exponent']:.2f}")
+    ax.axhline(98.0, color="k", lw=0.5, ls=":")
+    ax.annotate("10 g", (ax.get_xlim()[0], 98.0), fontsize=7)
     ax.set_xlabel(r"distance / $R_{rim}$")
     ax.set_ylabel(r"peak $|a_z|$ near 0.5 cm depth [m/s$^2$]")
     ax.set_title("Peak vertical acceleration")
@@ -146,7 +159,7 @@ def main():
     if ax.get_legend_handles_labels()[0]:
         ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(sys.argv[2], dpi=110)
+    fig.savefig(sys.argv[2], dpi=110, format=sys.argv[3] if len(sys.argv) > 3 else "png")
 
 
 if __name__ == "__main__":

@@ -168,6 +168,25 @@ std::string Database::integrityCheck() {
   return out;
 }
 
+void Database::setTimeLimit(double seconds) {
+  timed_out_ = false;
+  if (!(seconds > 0.0)) {
+    sqlite3_progress_handler(db_, 0, nullptr, nullptr);
+    return;
+  }
+  deadline_ = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                      std::chrono::duration<double>(seconds));
+  sqlite3_progress_handler(
+      db_, 10000,
+      [](void* self) -> int {
+        auto* d = static_cast<Database*>(self);
+        if (std::chrono::steady_clock::now() < d->deadline_) return 0;
+        d->timed_out_ = true;
+        return 1;  // non-zero: SQLite interrupts the statement (SQLITE_INTERRUPT)
+      },
+      this);
+}
+
 int Database::schemaVersion() { return int(scalarInt("PRAGMA user_version").value_or(0)); }
 
 Transaction::Transaction(Database& db) : db_(db) { db_.exec("BEGIN IMMEDIATE"); }

@@ -5,6 +5,7 @@
 #include <sqlite3.h>
 
 #include <cstdint>
+#include <chrono>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -75,6 +76,11 @@ class Database {
   /// Single value of a one-row query, if any.
   std::optional<int64_t> scalarInt(const std::string& sql);
   int64_t lastInsertId() const { return sqlite3_last_insert_rowid(db_); }
+  /// Interrupt any statement still running `seconds` from now (0: never): its step() then
+  /// throws DbError (sweep query --timeout). Checked every few thousand virtual-machine steps.
+  void setTimeLimit(double seconds);
+  /// True when the last interrupted statement ran into that limit.
+  bool timedOut() const { return timed_out_; }
   /// PRAGMA integrity_check result ("ok" when healthy).
   std::string integrityCheck();
   int schemaVersion();
@@ -83,6 +89,8 @@ class Database {
  private:
   sqlite3* db_ = nullptr;
   std::string path_;
+  std::chrono::steady_clock::time_point deadline_;
+  bool timed_out_ = false;
 };
 
 /// BEGIN IMMEDIATE ... COMMIT; rolls back if destroyed before commit() (an exception, a kill

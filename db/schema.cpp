@@ -110,10 +110,20 @@ CREATE TABLE series_packed (
 );
 )SQL";
 
+// 3: the views `sweep query` offers, in the file itself, so that any SQLite client (Python's
+// sqlite3, pandas.read_sql) sees them: every study's points with their coordinates, and their
+// metrics by name. `sweep query` narrows both to its own study (same columns).
+const char* const kMigration3 = R"SQL(
+CREATE VIEW study_points_v AS
+  SELECT sp.study_id, p.*, sp.ordinal, sp.coords FROM points p JOIN study_points sp ON sp.point_id = p.id;
+CREATE VIEW study_metrics AS
+  SELECT sp.study_id, m.* FROM metrics m JOIN study_points sp ON sp.point_id = m.point_id;
+)SQL";
+
 }  // namespace
 
 const std::vector<std::string>& migrations() {
-  static const std::vector<std::string> m = {kMigration1, kMigration2};
+  static const std::vector<std::string> m = {kMigration1, kMigration2, kMigration3};
   return m;
 }
 

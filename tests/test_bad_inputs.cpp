@@ -137,6 +137,22 @@ TEST(BadInputs, QueryRunsOneReadOnlyStatement) {
   const auto ok = sweep("query " + study + " 'SELECT COUNT(*) AS n FROM study_points_v' --format csv");
   EXPECT_EQ(ok.status, 0);
   EXPECT_EQ(ok.output, "n\n2\n");
+  // A statement that never ends is stopped at its time limit, with one line and a non-zero exit.
+  const std::string forever = "WITH RECURSIVE c(x) AS (SELECT 1 UNION ALL SELECT x+1 FROM c) SELECT count(*) FROM c";
+  const auto t0 = std::chrono::steady_clock::now();
+  expectOneLine(sweep("query " + study + " '" + forever + "' --timeout 2"), 4, "stopped after 2 s");
+  EXPECT_LT(seconds(t0), 10.0);
+  // The rows printed are capped unless asked: the rest is counted on stderr.
+  const std::string many = "WITH RECURSIVE c(x) AS (SELECT 1 UNION ALL SELECT x+1 FROM c WHERE x < 5000) SELECT x FROM c";
+  const auto capped = sweep("query " + study + " '" + many + "' --format csv");
+  EXPECT_EQ(capped.status, 0);
+  EXPECT_EQ(std::count(capped.output.begin(), capped.output.end(), '\n'), 1 + 1000 + 1) << "header, 1000 rows, the note";
+  EXPECT_NE(capped.output.find("4000 more rows not printed"), std::string::npos);
+  const auto all = sweep("query " + study + " '" + many + "' --format csv --limit 0");
+  EXPECT_EQ(std::count(all.output.begin(), all.output.end(), '\n'), 1 + 5000);
+  // The views are in the file: a plain SQLite client sees them.
+  EXPECT_EQ(scalar(d / "w" / "results.sqlite", "SELECT COUNT(DISTINCT point_id) FROM study_metrics"), 2);
+  EXPECT_EQ(scalar(d / "w" / "results.sqlite", "SELECT COUNT(*) FROM study_points_v"), 2);
   fs::remove_all(d);
 }
 

@@ -34,6 +34,8 @@ int runResults(const StudyArgs& a);
 
 struct QueryArgs : StudyArgs {
   std::string sql;
+  double timeout_s = 30.0;  ///< a statement still running after this is stopped (0: no limit)
+  long limit = 1000;        ///< rows printed at most (0: all)
 };
 void setupQuery(CLI::App& app, QueryArgs& a);
 int runQuery(const QueryArgs& a);
@@ -43,12 +45,15 @@ int runExpand(const StudyArgs& a);
 
 struct ReportArgs : StudyArgs {
   std::string table = "runs", figures, axis;
+  bool html = false;  ///< the study's page (html_report.hpp) instead of one table
+  std::string out;    ///< where the page goes (default: report.html in the work folder)
 };
 void setupReport(CLI::App& app, ReportArgs& a);
 int runReport(const ReportArgs& a);
 
 struct PlotArgs : StudyArgs {
   std::string figure, out, axis;
+  std::string image_format;  ///< png or svg ("": from --out's extension, else png)
 };
 void setupPlot(CLI::App& app, PlotArgs& a);
 int runPlot(const PlotArgs& a);

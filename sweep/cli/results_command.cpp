@@ -1,6 +1,7 @@
 /// @file results_command.cpp
 /// @brief `sweep results` (one row per point: swept parameters and crater metrics) and
 /// `sweep query` (one read-only SQL statement on the study's database).
+#include <cstdio>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -63,25 +64,46 @@ void setupQuery(CLI::App& app, QueryArgs& a) {
   addStudyArgs(c, a);
   c->add_option("sql", a.sql, "SQL")->required();
   c->add_option("--format", a.view.format, "table, csv, json or md")->check(CLI::IsMember({"table", "csv", "json", "md"}));
+  c->add_option("--timeout", a.timeout_s, "stop a statement still running after this many seconds (0: no limit)")
+      ->check(CLI::Range(0.0, 1e6));
+  c->add_option("--limit", a.limit, "print at most this many rows (0: all)")->check(CLI::Range(0L, 1000000000L));
 }
 
 int runQuery(const QueryArgs& a) {
   const OpenedStudy s = openStudy(a.study, a.view);
-  // Convenience views of this study's points (temporary: the file is opened read-only).
+  // The file's views (schema migration 3) narrowed to this study, with the same columns; built
+  // from the tables, so a database written before the views existed has them here too.
   const std::string id = std::to_string(s.study);
-  s.db->exec("CREATE TEMP VIEW study_points_v AS SELECT p.*, sp.ordinal, sp.coords FROM points p "
+  s.db->exec("CREATE TEMP VIEW study_points_v AS SELECT sp.study_id, p.*, sp.ordinal, sp.coords FROM points p "
              "JOIN study_points sp ON sp.point_id = p.id WHERE sp.study_id = " + id);
-  s.db->exec("CREATE TEMP VIEW study_metrics AS SELECT m.* FROM metrics m "
+  s.db->exec("CREATE TEMP VIEW study_metrics AS SELECT sp.study_id, m.* FROM metrics m "
              "JOIN study_points sp ON sp.point_id = m.point_id WHERE sp.study_id = " + id);
   db::Statement q = s.db->prepareQuery(a.sql);
   Table t;
   for (int k = 0; k < q.columns(); ++k) t.header.push_back(q.name(k));
-  while (q.step()) {
-    std::vector<std::string> row;
-    for (int k = 0; k < q.columns(); ++k) row.push_back(q.display(k));
-    t.rows.push_back(std::move(row));
+  s.db->setTimeLimit(a.timeout_s);
+  long more = 0;
+  try {
+    while (q.step()) {
+      if (a.limit > 0 && long(t.rows.size()) >= a.limit) {
+        ++more;
+        continue;
+      }
+      std::vector<std::string> row;
+      for (int k = 0; k < q.columns(); ++k) row.push_back(q.display(k));
+      t.rows.push_back(std::move(row));
+    }
+  } catch (const db::DbError&) {
+    if (!s.db->timedOut()) throw;
+    char msg[160];
+    std::snprintf(msg, sizeof msg, "the statement was stopped after %g s (--timeout; 0 for no limit)",
+                  a.timeout_s);
+    throw db::DbError(msg);
   }
   std::cout << t.render(a.view.format);
+  if (more > 0)
+    std::cerr << "sweep query: " << more << " more row" << (more > 1 ? "s" : "") << " not printed (--limit "
+              << a.limit << "; 0 for all)\n";
   return 0;
 }
 

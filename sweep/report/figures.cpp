@@ -63,8 +63,10 @@ json seismicFigure(const std::vector<PointData>& pts, const std::string&) {
   for (const auto& p : pts) {
     if (!p.result.has_diagnostics) continue;
     const PeakAccelerationResult& pk = p.result.diagnostics.peak_acceleration;
-    json r = {{"label", runLabel(p)}, {"curve", pk.curve}, {"depth_m", pk.depth}};
+    json r = {{"label", runLabel(p)}, {"curve", pk.curve}, {"depth_m", pk.depth}, {"bandwidth_hz", pk.bandwidth}};
     if (pk.fitted) r["fit"] = {{"coefficient", pk.fit.coefficient()}, {"exponent", pk.fit.exponent}};
+    if (pk.filtered_fitted)
+      r["filtered_fit"] = {{"coefficient", pk.filtered_fit.coefficient()}, {"exponent", pk.filtered_fit.exponent}};
     runs.push_back(r);
   }
   return {{"runs", runs}};
@@ -142,7 +144,8 @@ const std::vector<FigureKind>& figures() {
       {"scaling", "pi_R against pi_2 per material, the fit and the experimental slope", scalingFigure},
       {"attenuation", "P/P_0 against l/r_p when the shock reaches the container, with its fit", attenuationFigure},
       {"peak-pressure", "the peak-pressure envelope against l/r_p, with its fit", peakPressureFigure},
-      {"seismic", "peak vertical acceleration 0.5 cm deep against distance / R_rim", seismicFigure},
+      {"seismic", "peak vertical acceleration 0.5 cm deep against distance / R_rim, raw and as an accelerometer of "
+                  "the scene's bandwidth records it", seismicFigure},
       {"sound-speed", "V_p and V_s of the granular law against pressure", soundSpeedFigure},
       {"profile", "the final surface profiles above the pre-impact level", profileFigure},
       {"tradeoff", "R_rim change against wall time over the swept resolution or target", tradeoffFigure},
@@ -168,7 +171,7 @@ json figureData(const std::string& name, const std::vector<PointData>& pts, cons
   throw SceneError("--figure " + name + ": expected one of " + list);
 }
 
-int drawFigure(const json& data, const std::string& out) {
+int drawFigure(const json& data, const std::string& out, const std::string& format) {
   const std::string tmp = out + ".data.json";
   writeFileAtomic(tmp, data.dump());
   // Debian's matplotlib lives with /usr/bin/python3 (a pyenv python3 may come first on PATH).
@@ -176,7 +179,7 @@ int drawFigure(const json& data, const std::string& out) {
   const std::string script = plotScript();
   const pid_t pid = fork();
   if (pid == 0) {
-    execl(py.c_str(), py.c_str(), script.c_str(), tmp.c_str(), out.c_str(), static_cast<char*>(nullptr));
+    execl(py.c_str(), py.c_str(), script.c_str(), tmp.c_str(), out.c_str(), format.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   int st = 0;

@@ -21,8 +21,9 @@ const std::vector<FigureKind>& figures();
 std::vector<std::string> figureNames();
 /// The numbers behind figure `name`; throws SceneError for an unknown name.
 nlohmann::json figureData(const std::string& name, const std::vector<PointData>& pts, const std::string& axis = "");
-/// Draw `data` into the PNG `out` with analysis/plot_study.py; returns its exit status.
-int drawFigure(const nlohmann::json& data, const std::string& out);
+/// Draw `data` into `out` as `format` (png or svg) with analysis/plot_study.py; returns its
+/// exit status.
+int drawFigure(const nlohmann::json& data, const std::string& out, const std::string& format = "png");
 
 /// The pi groups of a study's cratered points, per target material (scaling table and figure).
 struct MaterialSeries {
