@@ -1,2 +1,4 @@
 add_executable(bench_throughput throughput.cpp)
 target_link_libraries(bench_throughput PRIVATE craterlab_engine CLI11::CLI11)
+add_executable(bench_remeasure remeasure.cpp)
+target_link_libraries(bench_remeasure PRIVATE craterlab_engine)
