@@ -249,3 +249,15 @@ TEST(ReportPorosityPoisson, PoolsEachCellAndMarksTheNeighboursThatDifferAt2Sigma
   // 0.05 / 0.0816 = 0.6 sigma: not resolved, no mark.
   EXPECT_EQ(t.rows[2][col("R_rim_vs_previous")], "+0.8% (0.6 sigma)");
 }
+
+TEST(ReportEnsemble, ASuspectMemberIsLeftOutOfTheCratersMeanAndCounted) {
+  // Three members, one of which blew up (its energy budget does not close: suspect): the
+  // crater's mean is the other two's.
+  std::vector<PointData> pts = {member("a0", "a0", 0, "rz", 5.0, 1.0), member("a1", "a0", 1, "rz", 6.0, 1.0),
+                                member("a2", "a0", 2, "rz", 2.0, 1.0)};
+  pts[2].result.run.suspect = true;
+  const auto r = rows(pts);
+  EXPECT_EQ(r[0][column("members")], "3");
+  EXPECT_EQ(r[0][column("R_rim_mean_cm")], "5.500");
+  EXPECT_EQ(r[0][column("suspect")], "1");
+}

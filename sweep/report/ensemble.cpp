@@ -54,6 +54,15 @@ GroupStats statsOf(const EnsembleGroup& g) {
   GroupStats s;
   std::vector<double> steps, wall, t_end, R_app, V_app, k_f, k_fcm, a_f;
   for (const PointData* p : g.members) {
+    const RunInfo& r = p->result.run;
+    steps.push_back(r.steps > 0 ? double(r.steps) : NAN);  // NaN: a result without it
+    wall.push_back(r.wall_s);
+    t_end.push_back(1e3 * r.t_end_s);
+    if (std::isfinite(r.energy_error)) s.energy_error_max = std::max(s.energy_error_max, std::abs(r.energy_error));
+    if (r.suspect) {
+      ++s.suspect;
+      continue;
+    }
     const PeakAccelerationResult& pk = p->result.diagnostics.peak_acceleration;
     if (pk.filtered_fitted) {
       k_f.push_back(pk.filtered_fit.exponent);
@@ -70,11 +79,6 @@ GroupStats statsOf(const EnsembleGroup& g) {
       s.R_cm.push_back(100 * c.rim_radius);
       s.d_cm.push_back(100 * c.depth);
     }
-    const RunInfo& r = p->result.run;
-    steps.push_back(r.steps > 0 ? double(r.steps) : NAN);  // NaN: a result without it
-    wall.push_back(r.wall_s);
-    t_end.push_back(1e3 * r.t_end_s);
-    if (std::isfinite(r.energy_error)) s.energy_error_max = std::max(s.energy_error_max, std::abs(r.energy_error));
   }
   s.R = spread(s.R_cm);
   s.d = spread(s.d_cm);

@@ -26,7 +26,9 @@ std::vector<EnsembleGroup> ensembleGroups(const std::vector<PointData>& pts);
 
 /// What the reports take from a group's members. The crater figures are over the members that
 /// found a rim (a crater that fills the target has none; its "rim" is the highest point
-/// anywhere); the run figures over all members.
+/// anywhere); the run figures over all members. A suspect member (its energy budget does not
+/// close, or it drew on energy it never had: RunResult::warnings) is left out of the crater
+/// and seismic figures and counted in `suspect`.
 struct GroupStats {
   std::vector<double> R_cm, d_cm;
   Spread R, d, steps, wall, t_end_ms;
@@ -34,7 +36,7 @@ struct GroupStats {
   /// The accelerometer's decay exponents (against distance / R_rim and in cm) and its peak at
   /// the rim, over the members that fitted them.
   Spread k_filtered, k_filtered_cm, a_rim_filtered;
-  int found = 0;
+  int found = 0, suspect = 0;
   double energy_error_max = 0.0;
 };
 GroupStats statsOf(const EnsembleGroup& g);

@@ -30,7 +30,8 @@ void addSeries(Table& t, const std::string& series, std::vector<const Cell*> cel
     const Cell& c = *cells[i];
     const Cell* prev = i > 0 ? cells[i - 1] : nullptr;
     auto diff = [&](Spread GroupStats::*m) { return prev ? difference(prev->stats.*m, c.stats.*m) : ""; };
-    t.rows.push_back({c.material, series, fmt(c.porosity), fmt(c.poisson), std::to_string(c.members),
+    const std::string members = std::to_string(c.members) + (c.stats.suspect ? " (" + std::to_string(c.stats.suspect) + " suspect, left out)" : "");
+    t.rows.push_back({c.material, series, fmt(c.porosity), fmt(c.poisson), members,
                       meanSe(c.stats.R), diff(&GroupStats::R), meanSe(c.stats.d), diff(&GroupStats::d),
                       meanSe(c.stats.R_app), diff(&GroupStats::R_app), meanSe(c.stats.t_end_ms, "%.0f")});
   }

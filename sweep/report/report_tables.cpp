@@ -98,7 +98,7 @@ Table ensembleTable(const std::vector<PointData>& pts, const std::string&) {
               "R_rim_min_cm", "R_rim_max_cm", "d_c_mean_cm", "d_c_se_cm", "t_end_mean_ms", "energy_error_max",
               "wall_s_mean", "R_app_mean_cm", "R_app_se_cm", "V_app_mean_cm3", "V_app_se_cm3", "t_end_range_ms",
               "k_filtered_mean", "k_filtered_se", "k_filtered_cm_mean", "k_filtered_cm_se", "a_z_rim_filtered_mean_m_s2",
-              "a_z_rim_filtered_se_m_s2"};
+              "a_z_rim_filtered_se_m_s2", "suspect"};
   for (const auto& g : ensembleGroups(pts)) {
     const GroupStats st = statsOf(g);
     t.rows.push_back({g.label, geometryOf(*g.members.front()), std::to_string(g.members.size()), std::to_string(st.found),
@@ -108,7 +108,8 @@ Table ensembleTable(const std::vector<PointData>& pts, const std::string&) {
                       fmt(st.R_app.se, "%.3f"), fmt(st.V_app.mean, "%.2f"), fmt(st.V_app.se, "%.2f"),
                       fmt(st.t_end_ms.max - st.t_end_ms.min, "%.0f"), fmt(st.k_filtered.mean, "%.3f"),
                       fmt(st.k_filtered.se, "%.3f"), fmt(st.k_filtered_cm.mean, "%.3f"), fmt(st.k_filtered_cm.se, "%.3f"),
-                      fmt(st.a_rim_filtered.mean, "%.4g"), fmt(st.a_rim_filtered.se, "%.3g")});
+                      fmt(st.a_rim_filtered.mean, "%.4g"), fmt(st.a_rim_filtered.se, "%.3g"),
+                      std::to_string(st.suspect)});
   }
   return t;
 }
