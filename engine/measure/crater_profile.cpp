@@ -478,9 +478,7 @@ CraterMetrics measureCrater(const SurfaceProfile& initial, const SurfaceProfile&
   // The window scales with the crater (a fifth of its apparent radius), so that it holds the
   // same part of the rim at every resolution, and is at least 2 h (5 bins).
   m.fit_window = std::max(2.0 * fin.bin, m.apparent_found ? 0.2 * m.apparent_radius : 0.0);
-  const std::vector<double> smooth = smoothedProfile(fin, 0.5 * m.fit_window);
-  std::vector<double> zs(fin.z.size(), std::numeric_limits<double>::quiet_NaN());
-  std::copy(smooth.begin(), smooth.end(), zs.begin());
+  const std::vector<double> zs = smoothedProfile(fin, 0.5 * m.fit_window);
   const size_t crest = m.apparent_found ? highestWithin(zs, fin.r, m.apparent_radius, kRimReach * m.apparent_radius, end)
                                          : crestIndex(zs, level, fin.bin, end);
   if (crest >= n) return m;
