@@ -80,6 +80,8 @@ TEST(SceneErrors, EachKindGivesOneLineNamingTheFieldAndNonZeroExit) {
       {"unknown kernel correction", replaced("\"support\": 2.0 },", "\"support\": 2.0 }, \"numerics\": { \"kernel_correction\": \"sand\" },"),
        "numerics.kernel_correction"},
       {"support out of range", replaced("\"support\": 2.0", "\"support\": 9"), "resolution.support"},
+      {"unknown viscosity scheme", replaced("\"support\": 2.0 },", "\"support\": 2.0 }, \"viscosity\": { \"scheme\": \"balsam\" },"), "viscosity.scheme"},
+      {"alpha_min above alpha", replaced("\"support\": 2.0 },", "\"support\": 2.0 }, \"viscosity\": { \"scheme\": \"morris_monaghan\", \"alpha_min\": 2 },"), "viscosity.alpha_min"},
       {"target too small for the predicted crater", replaced(", \"allow_small_target\": true", ""), "target.radius"},
       {"auto radius without gravity", [] { auto t = replaced("\"radius\": 0.06", "\"radius\": \"auto\"");
          return t.replace(t.find("\"gravity\": 9.8"), 14, "\"gravity\": 0.0"); }(), "target.radius"},

@@ -11,7 +11,7 @@ namespace crater {
 
 namespace {
 // Format 3: crater_history keeps the profile of every check.
-constexpr char kMagic[8] = {'C', 'R', 'T', 'R', 'C', 'K', 'P', '3'};
+constexpr char kMagic[8] = {'C', 'R', 'T', 'R', 'C', 'K', 'P', '4'};
 constexpr uint64_t kEndMarker = 0x454e44434b50ULL;
 }  // namespace
 

@@ -300,7 +300,8 @@ json RunResult::toJson() const {
   res["run"] = runJson(run);
   putTimeSteps(res["run"], run);
   res["energy"] = {{"kinetic_fraction", energy.kinetic}, {"internal_fraction", energy.internal},
-                   {"viscous_heat_fraction", energy.viscous_heat}, {"deviatoric_work_fraction", energy.deviatoric_work}};
+                   {"viscous_heat_fraction", energy.viscous_heat}, {"deviatoric_work_fraction", energy.deviatoric_work},
+                   {"projectile_viscous_heat_fraction", energy.projectile_viscous_heat}};
   if (scaling.known) res["scaling"] = scalingJson(scaling);
   if (has_diagnostics) res["diagnostics"] = diagnosticsJson(diagnostics);
   if (has_collapse) res["collapse"] = collapseJson(collapse);
@@ -321,6 +322,7 @@ RunResult RunResult::fromJson(const json& j) {
   const json& en = sub(j, "energy");
   get(en, "kinetic_fraction", r.energy.kinetic); get(en, "internal_fraction", r.energy.internal);
   get(en, "viscous_heat_fraction", r.energy.viscous_heat); get(en, "deviatoric_work_fraction", r.energy.deviatoric_work);
+  get(en, "projectile_viscous_heat_fraction", r.energy.projectile_viscous_heat);
   r.scaling = readScaling(sub(j, "scaling"));
   r.has_diagnostics = sub(j, "diagnostics").is_object();
   if (r.has_diagnostics) r.diagnostics = readDiagnostics(j["diagnostics"]);

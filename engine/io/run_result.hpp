@@ -58,6 +58,7 @@ struct RunInfo {
 /// Where the impact energy is at the end, as fractions of it.
 struct EnergyFractions {
   double kinetic = kMissing, internal = kMissing, viscous_heat = kMissing, deviatoric_work = kMissing;
+  double projectile_viscous_heat = kMissing;  ///< the projectile's part of viscous_heat
 };
 
 /// The pi groups of the run's crater (docs/model.md 7), computed where the material

@@ -21,6 +21,9 @@ struct EnergyBudget {
   /// The parts of `internal` done by the artificial viscosity and by the deviatoric stress
   /// (Particles::u_viscous, u_deviatoric); the rest of it is pressure work.
   double viscous_heat = 0.0, deviatoric_work = 0.0;
+  /// The projectile's part of `viscous_heat`: half the heat of its contact pairs and all of its
+  /// own ringing (docs/validation.md, the energy budget against h).
+  double projectile_viscous_heat = 0.0;
   double total() const { return kinetic + internal + gravitational + boundary_work; }
 };
 
@@ -34,7 +37,10 @@ inline EnergyBudget energyBudget(const Particles& P, double g, double t, double 
     if (P.fixed[i]) { wall += m * P.u[i]; continue; }
     const double ke = 0.5 * m * P.v[i].squaredNorm();
     e.kinetic += ke;
-    if (P.body[i] == kProjectile) e.projectile_kinetic += ke;
+    if (P.body[i] == kProjectile) {
+      e.projectile_kinetic += ke;
+      e.projectile_viscous_heat += m * P.u_viscous[i];
+    }
     e.internal += m * P.u[i];
     e.viscous_heat += m * P.u_viscous[i];
     e.deviatoric_work += m * P.u_deviatoric[i];

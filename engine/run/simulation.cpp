@@ -109,6 +109,7 @@ void Simulation::settle() {
   if (settle_time_ <= 0.0) return;
   SolverConfig damped = cfg_;
   damped.damping_rate = rate;
+  damped.viscosity_switch = false;  // one lithostatic start for every viscosity scheme
   RateEvaluator ev(damped, materials_);
   Integrator integ;
   double t = 0.0;
@@ -117,6 +118,9 @@ void Simulation::settle() {
 
 void Simulation::strike() {
   if (scene_.projectile.present) buildProjectile(scene_, materials_[kProjectileMaterial], P_);
+  // The switch starts from its floor everywhere (docs/model.md 1b): the impact raises it.
+  if (cfg_.viscosity_switch)
+    for (size_t i = 0; i < P_.size(); ++i) P_.visc_factor[i] = P_.body[i] == kProjectile ? 1.0 : cfg_.visc_factor_min;
   double impact = 0.0;
   for (size_t i = 0; i < P_.size(); ++i)
     if (P_.body[i] == kProjectile) impact += 0.5 * P_.mass[i] * P_.v[i].squaredNorm();

@@ -95,7 +95,8 @@ RunResult Simulation::makeResult(const CraterMetrics& cm, const SurfaceProfile& 
   // Where the impact energy is at the end (energy.csv's last row, as fractions of it).
   const EnergyBudget& last = energy_.records().back();
   const double e_imp = impact > 0.0 ? impact : 1.0;
-  res.energy = {last.kinetic / e_imp, last.internal / e_imp, last.viscous_heat / e_imp, last.deviatoric_work / e_imp};
+  res.energy = {last.kinetic / e_imp, last.internal / e_imp, last.viscous_heat / e_imp, last.deviatoric_work / e_imp,
+                last.projectile_viscous_heat / e_imp};
   res.scaling = scalingOf(res);
   res.run.warnings = res.warnings();
   res.run.suspect = !res.run.warnings.empty();

@@ -60,6 +60,11 @@ nlohmann::json Scene::resolved() const {
   }
   j["gravity"] = gravity;
   j["viscosity"] = {{"alpha", alpha}, {"beta", beta}};
+  if (viscosity_switch) {  // only where chosen: the published scenes keep their ids
+    j["viscosity"]["scheme"] = "morris_monaghan";
+    j["viscosity"]["alpha_min"] = alpha_min;
+    j["viscosity"]["decay"] = switch_decay;
+  }
   // "target" only where it was chosen, so that every other scene keeps its canonical text (and
   // its study point id).
   j["numerics"] = {{"kernel_correction", kernel_correction && !correct_projectile ? nlohmann::json("target")

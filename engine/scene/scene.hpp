@@ -95,6 +95,11 @@ struct Scene {
   long seed = 0;            ///< resolution.seed: which jitter (a replicate's member number)
   double gravity = 9.8;
   double alpha = 1.0, beta = 2.0;
+  /// viscosity.scheme: "published" (alpha and beta everywhere, the paper's) or
+  /// "morris_monaghan" (the switch of docs/model.md 1b: alpha and beta are the maxima, each
+  /// particle's share falls to alpha_min / alpha away from compression at the rate `decay`).
+  bool viscosity_switch = false;
+  double alpha_min = 0.1, switch_decay = 0.2;
   bool kernel_correction = true;
   /// numerics.kernel_correction = "target": the corrected gradient in the sand's stress rate
   /// only; the projectile's uses the plain one (both allowed by docs/model.md 1). The default for an

@@ -138,6 +138,9 @@ SolverConfig solverConfigFor(const Scene& s, const Material& target) {
   c.gravity = s.gravity;
   c.alpha = s.alpha;
   c.beta = s.beta;
+  c.viscosity_switch = s.viscosity_switch && s.alpha > 0.0;
+  c.visc_factor_min = s.alpha > 0.0 ? s.alpha_min / s.alpha : 1.0;
+  c.switch_decay = s.switch_decay;
   c.cfl = s.run.cfl;
   c.kernel_correction = s.kernel_correction;
   c.correct_projectile = s.correct_projectile;

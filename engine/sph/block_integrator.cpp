@@ -65,6 +65,7 @@ void BlockIntegrator::predictState(size_t i, int64_t t, const std::vector<Materi
   V.u[i] = S.u[i] + d * r.du[i];
   V.u_viscous[i] = S.u_viscous[i] + d * r.du_viscous[i];
   V.u_deviatoric[i] = S.u_deviatoric[i] + d * r.du_deviatoric[i];
+  V.visc_factor[i] = S.visc_factor[i] + d * r.dvisc_factor[i];
   Mat3 St = S.S[i] + d * r.dS[i];
   St = 0.5 * (St + St.transpose());
   St -= (St.trace() / 3.0) * Mat3::Identity();
@@ -325,6 +326,7 @@ void BlockIntegrator::acceptStarts(const std::vector<uint32_t>& starters) {
     const size_t i = starters[q];
     start_.v[i] = view_.v[i]; start_.rho[i] = view_.rho[i]; start_.u[i] = view_.u[i];
     start_.u_viscous[i] = view_.u_viscous[i]; start_.u_deviatoric[i] = view_.u_deviatoric[i];
+    start_.visc_factor[i] = view_.visc_factor[i];
     start_.S[i] = view_.S[i];
     past_mid_[i] = 0;
   });

@@ -136,16 +136,18 @@ inline void addGradients(const PairGeometry& g, Lanes Vj, Lanes mB, LaneSums& s)
 }
 
 /// Monaghan viscosity Pi (docs/model.md 1), approaching pairs only, (v_i - v_j).(x_i - x_j) < 0;
-/// 0 for the others. c_a, c_b: bulk sound speeds; rho_a, rho_b: densities.
+/// 0 for the others. c_a, c_b: bulk sound speeds; rho_a, rho_b: densities; f_a, f_b: the
+/// viscosity factors alpha_i / alpha (docs/model.md 1b), whose pair mean scales alpha and beta
+/// alike (1 with the published scheme, where the product is exact and the sums unchanged).
 inline Lanes viscosity(const PairConstants& k, const PairGeometry& g, double c_a, Lanes c_b, double rho_a,
-                       Lanes rho_b, LaneSums& s) {
+                       Lanes rho_b, double f_a, Lanes f_b, LaneSums& s) {
   const Lanes vr = -(g.dvx * g.dx + g.dvy * g.dy + g.dvz * g.dz);
   const Lanes zero = {};
   const auto approaching = vr < 0.0;
   const Lanes mu = k.h * vr / (g.r2 + 0.01 * k.h2);
   s.mu_max = maxLanes(s.mu_max, approaching ? -mu : zero);
   const Lanes Pi = (-k.alpha * mu * 0.5 * (c_a + c_b) + k.beta * mu * mu) / (0.5 * (rho_a + rho_b));
-  return approaching ? Pi : zero;
+  return approaching ? Pi * (0.5 * (f_a + f_b)) : zero;
 }
 
 /// 3d momentum, m_j [sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi I] . grad_i W, and energy (its
@@ -221,7 +223,8 @@ inline void addPairs(const NeighbourData& a, const NeighbourSet& nb, size_t q0, 
   const Lanes rj = RZ ? maxLanes(absLanes(bx), broadcast(k.axis_r)) : broadcast(1.0);  // regularised |r_j|
   const Lanes wj = rj * inv_ri;
   addGradients(g, RZ ? bV * wj : bV, RZ ? bm * wj : bm, s);
-  const Lanes Pi = viscosity(k, g, a.c, field(b, &NeighbourData::c), a.rho, field(b, &NeighbourData::rho), s);
+  const Lanes Pi = viscosity(k, g, a.c, field(b, &NeighbourData::c), a.rho, field(b, &NeighbourData::rho), a.vf,
+                             field(b, &NeighbourData::vf), s);
   Lanes t[6];
   for (int c = 0; c < 6; ++c) t[c] = a.T[c] + stressField(b, c);
   const Lanes pr_j = field(b, &NeighbourData::pr);

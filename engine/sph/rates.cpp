@@ -58,6 +58,7 @@ void RateEvaluator::packParticle(const Particles& P, size_t i) {
   d.V = d.m / d.rho;
   d.c = eos_.c[i];
   d.cs = eos_.c_signal[i];
+  d.vf = cfg_.viscosity_switch ? P.visc_factor[i] : 1.0;
   const double ir2 = 1.0 / (d.rho * d.rho);
   d.pr = eos_.p[i] * ir2;
   const Mat3& S = P.S[i];
@@ -204,6 +205,7 @@ double RateEvaluator::finishParticle(const Particles& P, size_t i, const Neighbo
   // Its viscous and deviatoric parts, for the energy partition (diagnostics only).
   out.du_viscous[i] = s.du_visc;
   out.du_deviatoric[i] = sB / (rho * rho) + (RZ ? S(1, 1) / rho * hoop * hoop_scale : 0.0);
+  out.dvisc_factor[i] = viscosityFactorRate(P, i, div);
 
   Vec3 acc(s.ax, s.ay, s.az);
   // r-z hoop term -sigma_tt / (rho r), scaled by the same discrete grad(eta) / rho that the T_i
@@ -217,6 +219,19 @@ double RateEvaluator::finishParticle(const Particles& P, size_t i, const Neighbo
   if (P.fixed[i]) acc.setZero();
   out.dv[i] = acc;
   return stableStep(P, i, div, s.mu_max, s.cs_max, acc);
+}
+
+double RateEvaluator::viscosityFactorRate(const Particles& P, size_t i, double div) const {
+  // Morris & Monaghan (1997), docs/model.md 1b: compression (div v < 0) drives the factor up to
+  // 1 within a few steps of a shock's arrival; elsewhere it decays to f_min over a few smoothing
+  // lengths of travel at the signal speed (the floored bulk c in the sand, the P-wave speed in
+  // the projectile), tau = h / (decay c). The projectile keeps the full coefficients: its few
+  // rings (8 at h = 0.258 cm in rz) ring undamped at a tenth of them and the midpoint scheme
+  // feeds the ringing (energy error 11x the impact energy by 10 ms, docs/validation.md).
+  if (!cfg_.viscosity_switch || P.body[i] == kProjectile) return 0.0;
+  const double f = P.visc_factor[i];
+  const double source = std::max(-div, 0.0) * (1.0 - f);
+  return source - (f - cfg_.visc_factor_min) * cfg_.switch_decay * eos_.c_signal[i] / cfg_.h;
 }
 
 Mat3 RateEvaluator::strainRateGradient(const Particles& P, size_t i, const Mat3& Ap, const double M[6],

@@ -22,6 +22,7 @@ struct NeighbourData {
   double c;      ///< bulk sound speed (artificial viscosity)
   double cs;     ///< signal speed of the time step (the projectile's P-wave, the sand's floored c)
   double pr;     ///< p / rho^2
+  double vf;     ///< viscosity factor alpha_i / alpha (1 with the published scheme)
   double T[6];   ///< sigma / rho^2: xx, yy, zz, xy, xz, yz
 };
 
@@ -143,6 +144,8 @@ class RateEvaluator {
   template <bool RZ>
   double finishParticle(const Particles& P, size_t i, const NeighbourData& a, const PairSums& s,
                         Rates& out) const;
+  /// d visc_factor / dt of particle i (the switch; 0 with the published scheme).
+  double viscosityFactorRate(const Particles& P, size_t i, double div) const;
   Mat3 strainRateGradient(const Particles& P, size_t i, const Mat3& Ap, const double M[6], double hoop) const;
   double stableStep(const Particles& P, size_t i, double div, double mu_max, double cs_max, const Vec3& acc) const;
 };

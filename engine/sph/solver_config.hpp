@@ -21,7 +21,13 @@ struct SolverConfig {
   double h = 0.005;
   double support = 2.0;
   double gravity = 9.8;
-  double alpha = 1.0, beta = 2.0;   ///< Monaghan viscosity
+  double alpha = 1.0, beta = 2.0;   ///< Monaghan viscosity (the coefficients' maxima with the switch)
+  /// The Morris & Monaghan (1997) switch (docs/model.md 1b): each particle's coefficients are
+  /// alpha_i = f_i alpha, beta_i = f_i beta, with Particles::visc_factor f_i evolving as
+  /// df/dt = max(-div v, 0) (1 - f) - (f - f_min) decay c / h. false: the published scheme.
+  bool viscosity_switch = false;
+  double visc_factor_min = 0.1;     ///< f_min = alpha_min / alpha
+  double switch_decay = 0.2;        ///< the decay constant (l of tau = h / (l c))
   double cfl = 0.5;
   bool kernel_correction = true;    ///< corrected gradient L grad W in the stress rate (docs/model.md 1)
   bool correct_projectile = true;   ///< ... in the projectile's too (Scene::correct_projectile)

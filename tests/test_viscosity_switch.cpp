@@ -1,0 +1,191 @@
+// Unit: the Morris & Monaghan (1997) viscosity switch (docs/model.md 1b). Its factor f = alpha_i /
+// alpha rises under compression and decays at rest at the stated rates; the pair viscosity
+// scales with the pair's mean factor and nothing else; a collision with the switch on still
+// conserves momentum to round-off; the published scheme leaves the factor at 1; a run with the
+// switch is bit-identical for 1 and 2 threads and on resume, the factor included.
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+#include "run/simulation.hpp"
+#include "sph/integrator.hpp"
+#include "test_support.hpp"
+
+using namespace crater;
+
+namespace {
+const double kH = 0.002, kP0 = 1e5, kEps = 50.0;  // spacing [m], pressure [Pa], compression rate [1/s]
+
+/// A 3d block of quartz under the uniform compression v = -eps (x - centre), factor f everywhere.
+Particles compressedBlock(const Material& sand, double eps, double f) {
+  Particles P;
+  const int n = 12;
+  testutil::addBlock(P, n, n, n, kH, Vec3::Zero(), sand.granular.density(kP0), Vec3::Zero(), 0);
+  const Vec3 centre = Vec3::Constant(0.5 * n * kH);
+  for (size_t i = 0; i < P.size(); ++i) {
+    P.v[i] = -eps * (P.x[i] - centre);
+    P.visc_factor[i] = f;
+  }
+  return P;
+}
+/// The particles at least two smoothing lengths inside the block's faces (a full neighbourhood).
+bool interior(const Vec3& x) {
+  const double lo = 2.0 * kH, hi = 12 * kH - 2.0 * kH;
+  return (x.array() > lo).all() && (x.array() < hi).all();
+}
+SolverConfig switchConfig() {
+  SolverConfig c = testutil::plainConfig(kH);
+  c.viscosity_switch = true;
+  c.visc_factor_min = 0.1;
+  c.switch_decay = 0.2;
+  return c;
+}
+}  // namespace
+
+TEST(ViscositySwitch, CompressionRaisesTheFactorAndRestLetsItDecay) {
+  const Material sand = testutil::quartz();
+  const SolverConfig cfg = switchConfig();
+  // Compression at the floor: df/dt = -div v (1 - f_min), no decay term; div v is the
+  // continuity equation's (drho/dt = -rho div v), about -3 eps (the plain gradient of the 2h
+  // kernel at spacing h gives 85% of it).
+  {
+    RateEvaluator ev(cfg, {sand});
+    Particles P = compressedBlock(sand, kEps, cfg.visc_factor_min);
+    Rates out;
+    ev.evaluate(P, out);
+    int n = 0;
+    for (size_t i = 0; i < P.size(); ++i) {
+      const double div = -out.drho[i] / P.rho[i];
+      const double expected = -div * (1.0 - cfg.visc_factor_min);
+      EXPECT_NEAR(out.dvisc_factor[i], expected, 1e-12 * std::abs(expected)) << "particle " << i;
+      if (!interior(P.x[i])) continue;
+      ++n;
+      EXPECT_NEAR(div, -3.0 * kEps, 0.2 * 3.0 * kEps) << "particle " << i;
+    }
+    EXPECT_GT(n, 300);
+  }
+  // At rest at f = 1: df/dt = -(1 - f_min) decay c / h, with c the floored bulk sound speed.
+  {
+    RateEvaluator ev(cfg, {sand});
+    Particles P = compressedBlock(sand, 0.0, 1.0);
+    Rates out;
+    ev.evaluate(P, out);
+    const double c = sand.granular.bulk_sound_speed(kP0, sand.granular.density(kP0));
+    const double expected = -(1.0 - cfg.visc_factor_min) * cfg.switch_decay * c / kH;
+    for (size_t i = 0; i < P.size(); ++i) EXPECT_NEAR(out.dvisc_factor[i], expected, 1e-9 * std::abs(expected));
+  }
+}
+
+TEST(ViscositySwitch, PairViscosityScalesWithTheMeanFactorOnly) {
+  // Under compression every pair approaches: the viscous heat with f = 0.3 everywhere is 0.3 of
+  // the published scheme's, particle by particle, and the published scheme ignores the field.
+  const Material sand = testutil::quartz();
+  SolverConfig pub = testutil::plainConfig(kH), sw = switchConfig();
+  RateEvaluator ev_pub(pub, {sand}), ev_sw(sw, {sand});
+  Particles P = compressedBlock(sand, kEps, 0.3);
+  Rates a, b;
+  ev_pub.evaluate(P, a);
+  ev_sw.evaluate(P, b);
+  int heated = 0;
+  for (size_t i = 0; i < P.size(); ++i) {
+    EXPECT_EQ(a.dvisc_factor[i], 0.0);
+    if (a.du_viscous[i] <= 0.0) continue;
+    ++heated;
+    EXPECT_NEAR(b.du_viscous[i], 0.3 * a.du_viscous[i], 1e-12 * a.du_viscous[i]) << "particle " << i;
+  }
+  EXPECT_GT(heated, 1000);
+}
+
+TEST(ViscositySwitch, MomentumToRoundOffInAFreeCollisionWithTheSwitchOn) {
+  const Material sand = testutil::quartz();
+  Particles P = testutil::polycarbonateStrikingSand(sand);
+  for (size_t i = 0; i < P.size(); ++i) P.visc_factor[i] = 0.1 + 0.9 * double(i % 7) / 6.0;  // unequal pairs
+  RateEvaluator ev(switchConfig(), {sand, testutil::polycarbonate()});
+  Integrator integ;
+  Vec3 p0 = Vec3::Zero();
+  double scale = 0.0;
+  for (size_t i = 0; i < P.size(); ++i) {
+    p0 += P.mass[i] * P.v[i];
+    scale += P.mass[i] * P.v[i].norm();
+  }
+  double f_max = 0.0;
+  for (int s = 0; s < 300; ++s) {
+    integ.step(P, ev, 1.0);
+    for (size_t i = 0; i < P.size(); ++i)
+      if (P.body[i] == kTarget) f_max = std::max(f_max, P.visc_factor[i]);
+  }
+  Vec3 p1 = Vec3::Zero();
+  for (size_t i = 0; i < P.size(); ++i) p1 += P.mass[i] * P.v[i];
+  EXPECT_LT((p1 - p0).norm(), 1e-13 * scale);
+  EXPECT_GT(f_max, 0.9) << "the shock raised the sand's factor";
+}
+
+namespace {
+Scene switchScene() {
+  // h = r_p / 2 (two rings across the projectile, as the reference scene), 4 cm target.
+  auto j = testutil::smallImpactScene(0.04, 0.0025, 0.002);
+  j["geometry"] = "rz";
+  j["viscosity"] = {{"scheme", "morris_monaghan"}};
+  j["run"]["settle_time"] = 0.0005;
+  j["run"]["checkpoint_steps"] = 20;
+  return parseScene(j);
+}
+void expectSameState(const Particles& a, const Particles& b) {
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(std::memcmp(a.x.data(), b.x.data(), a.size() * sizeof(Vec3)), 0);
+  EXPECT_EQ(std::memcmp(a.v.data(), b.v.data(), a.size() * sizeof(Vec3)), 0);
+  EXPECT_EQ(std::memcmp(a.u.data(), b.u.data(), a.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(a.visc_factor.data(), b.visc_factor.data(), a.size() * sizeof(double)), 0);
+}
+Particles runTo(const Scene& s, double t) {
+  Simulation sim(s);
+  sim.prepareTarget();
+  sim.strike();
+  sim.runUntil(t, false);
+  return sim.particles();
+}
+}  // namespace
+
+TEST(ViscositySwitch, RunIsThreadIndependentAndResumesBitIdentically) {
+  const Scene s = switchScene();
+  omp_set_num_threads(1);
+  const Particles one = runTo(s, 0.002);
+  omp_set_num_threads(2);
+  const Particles two = runTo(s, 0.002);
+  expectSameState(one, two);
+  // The factor moved: 0.1 ms after the strike the shocked sand's is above the floor (0.1), the
+  // projectile's stays at 1; by 2 ms, long after the shock, the sand's has decayed towards it.
+  auto extremes = [](const Particles& P, double& sand_max, double& proj_min) {
+    sand_max = 0.0;
+    proj_min = 1.0;
+    for (size_t i = 0; i < P.size(); ++i) {
+      if (P.body[i] == kProjectile) proj_min = std::min(proj_min, P.visc_factor[i]);
+      else if (!P.fixed[i]) sand_max = std::max(sand_max, P.visc_factor[i]);
+    }
+  };
+  double sand_max = 0.0, proj_min = 0.0;
+  extremes(runTo(s, 0.0001), sand_max, proj_min);
+  std::printf("0.1 ms: largest sand factor %.3f, smallest projectile factor %.3f\n", sand_max, proj_min);
+  EXPECT_GT(sand_max, 0.15);
+  EXPECT_EQ(proj_min, 1.0);
+  extremes(two, sand_max, proj_min);
+  std::printf("2 ms: largest sand factor %.3f\n", sand_max);
+  EXPECT_LT(sand_max, 0.15);
+
+  const std::string file = (std::filesystem::temp_directory_path() / "craterlab_switch_ckpt.bin").string();
+  Simulation first(s);  // runs part of the way, saving checkpoints, then "dies"
+  first.prepareTarget();
+  first.strike();
+  first.setCheckpointFile(file);
+  first.runUntil(0.00113, false);
+  ASSERT_NE(first.steps() % 20, 0) << "choose another stopping time";
+  Simulation second(s);
+  ASSERT_TRUE(second.loadCheckpoint(file));
+  second.runUntil(0.002, false);
+  std::filesystem::remove(file);
+  expectSameState(second.particles(), two);
+}
