@@ -85,7 +85,9 @@ TEST(ColumnCollapse, AColumnSpreadsIntoAHeapThatComesToRest) {
   std::printf("H0/R0 %.3f: runout %.3f, H_final/R0 %.3f, at rest from %.3f s, KE end/peak %.2e, energy error %.3g%% of "
               "the released, %ld escaped\n", c.aspect_ratio, c.runout, c.final_height, c.rest_time_s,
               c.kinetic_end_over_peak, 100 * c.energy_error, r.run.escaped_particles);
-  EXPECT_NEAR(c.initial.radius, 0.03, 1e-12);
+  // The edge is the outermost ring plus half a spacing: R0, up to how far the settling moved
+  // that ring (measured 3.8e-7 m, 1e-4 h).
+  EXPECT_NEAR(c.initial.radius, 0.03, 1e-3 * 0.005);
   EXPECT_NEAR(c.aspect_ratio, 1.0, 0.01);
   // A cohesionless column as tall as wide cannot stand (Drucker-Prager, Y0 = 0): it spreads and
   // sinks. Measured 0.5 and 0.93 here (docs/validation.md has the study at h = 0.258 cm).
@@ -109,4 +111,16 @@ TEST(ColumnCollapse, TheHeapsEdgeAllowsOneEmptyBinNotTwo) {
   EXPECT_TRUE(d.found);
   EXPECT_NEAR(d.radius, 0.05, 1e-12);                // through the single gap, not past the double one
   EXPECT_NEAR(d.height, 0.02 + 0.005 + 0.01, 1e-12);  // the top centre + h/2 above the floor
+}
+
+TEST(ColumnCollapse, TheEdgeIsTheFarthestGrainPlusHalfASpacingNotTheBinsEdge) {
+  // The runout moves continuously: a grain 0.3 bin into the last bin puts the edge at 0.8 bin.
+  SurfaceProfile p;
+  p.bin = 0.01;
+  p.z = {0.02, 0.015, 0.01, 0.005};
+  p.r.resize(p.z.size());
+  p.reach = {0.005, 0.015, 0.025, 0.033};
+  EXPECT_NEAR(depositShape(p, -0.01).radius, 0.033 + 0.005, 1e-12);
+  p.reach[3] = 0.0362;
+  EXPECT_NEAR(depositShape(p, -0.01).radius, 0.0362 + 0.005, 1e-12);
 }

@@ -21,7 +21,12 @@ DepositShape depositShape(const SurfaceProfile& p, double floor_top) {
   }
   if (end == 0) return d;
   d.found = true;
-  d.radius = double(end) * p.bin;
+  // The edge: the farthest grounded particle of the last bin plus half a spacing (its share of
+  // the lattice: the start lattice's outermost ring at R0 - h/2 gives R0), so that the runout
+  // moves continuously instead of by whole bins (h / R0 = 0.083 at the published h: a quarter
+  // of the a = 0.5 column's runout). The bin's outer edge where no reach was measured.
+  const double reach = end <= p.reach.size() ? p.reach[end - 1] : 0.0;
+  d.radius = reach > 0.0 ? reach + 0.5 * p.bin : double(end) * p.bin;
   d.height = top + 0.5 * p.bin - floor_top;
   return d;
 }

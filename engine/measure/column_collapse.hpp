@@ -14,8 +14,9 @@ namespace crater {
 /// The sand on the floor seen in a surface profile.
 struct DepositShape {
   bool found = false;
-  /// The outer edge of the last bin of the run of sand-holding bins that starts at the axis,
-  /// single empty bins allowed (grains beyond two empty bins have left the heap) [m].
+  /// The edge of the run of sand-holding bins that starts at the axis, single empty bins allowed
+  /// (grains beyond two empty bins have left the heap): the farthest grounded particle of its
+  /// last bin plus half a spacing [m].
   double radius = 0.0;
   /// The highest surface of the heap above the floor's top: a top particle's centre plus h/2 [m].
   double height = 0.0;

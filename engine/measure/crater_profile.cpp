@@ -30,6 +30,7 @@ bool grounded(const Particles& P, const std::vector<int>& neighbours, const Prof
 struct SurfaceColumn {
   double x = 0.0, y = 0.0;  ///< cell centre [m] (rz: the bin centre radius, y = 0)
   double top = 0.0;         ///< surface height [m]
+  double reach = 0.0;       ///< the farthest of its particles from the axis [m]
 };
 
 /// The colour field of the grounded particles near a column (docs: ProfileOptions::support),
@@ -139,6 +140,7 @@ std::vector<SurfaceColumn> surfaceColumns(const Particles& P, const std::vector<
       s.x = (double(long(ix) + nx0) + 0.5) * o.bin;
       s.y = o.rings ? 0.0 : (double(long(iy) + ny0) + 0.5) * o.bin;
       s.top = colour ? colour->surface(col, nx, ny, ix, iy, Vec3(s.x, s.y, 0.0), top[c]) : top[c];
+      for (const Vec3& x : col[c]) s.reach = std::max(s.reach, o.rings ? std::abs(x.x()) : std::hypot(x.x(), x.y()));
       out.push_back(s);
     }
   return out;
@@ -412,9 +414,12 @@ SurfaceProfile surfaceProfile(const Particles& P, const std::vector<int>& neighb
   // has 0.36 cm at 4.8 cm (docs/validation.md). The median is mirror-invariant, so a quarter
   // target and the full one give the same profile.
   std::vector<std::vector<double>> tops(nb);
+  prof.reach.assign(nb, 0.0);
   for (const SurfaceColumn& c : surfaceColumns(P, neighbours, o)) {
     const size_t b = size_t(std::hypot(c.x, c.y) / o.bin);
-    if (b < nb) tops[b].push_back(c.top);
+    if (b >= nb) continue;
+    tops[b].push_back(c.top);
+    prof.reach[b] = std::max(prof.reach[b], c.reach);
   }
   prof.r.resize(nb);
   prof.z.assign(nb, std::numeric_limits<double>::quiet_NaN());

@@ -12,6 +12,9 @@ struct SurfaceProfile {
   double bin = 0.0;               ///< radial bin width [m]
   std::vector<double> r;          ///< bin centres [m]
   std::vector<double> z;          ///< surface height, NaN where a bin holds no grounded particle
+  /// The farthest grounded particle's distance from the axis in each bin (0 where none) [m]:
+  /// the deposit's edge within its last bin (column_collapse.cpp). Empty when not measured.
+  std::vector<double> reach;
 };
 
 /// The crest and the floor are read off local least-squares parabolas through the profile

@@ -24,7 +24,7 @@ void Simulation::saveState(BinaryWriter& w) const {
   w.put(watch_);
   energy_.save(w);
   history_.save(w);
-  w.put(initial_profile_.bin); w.put(initial_profile_.r); w.put(initial_profile_.z);
+  w.put(initial_profile_.bin); w.put(initial_profile_.r); w.put(initial_profile_.z); w.put(initial_profile_.reach);
   P_.forEachField([&](size_t, const auto& a) { w.put(a); });
   diag_.save(w);
   w.put(block_.steps_per_bin);
@@ -47,7 +47,7 @@ void Simulation::loadState(BinaryReader& r) {
   r.get(watch);
   energy.load(r);
   history.load(r);
-  r.get(initial.bin); r.get(initial.r); r.get(initial.z);
+  r.get(initial.bin); r.get(initial.r); r.get(initial.z); r.get(initial.reach);
   P.forEachField([&](size_t, auto& a) { r.get(a); });
   diag.load(r);
   std::vector<long> bins;
