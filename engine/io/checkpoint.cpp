@@ -10,7 +10,8 @@
 namespace crater {
 
 namespace {
-// Format 3: crater_history keeps the profile of every check.
+// Format 4: the particles carry visc_factor (the viscosity switch) and the initial profile its
+// per-bin reach (the column deposit's edge); format 3 added the profile of every check.
 constexpr char kMagic[8] = {'C', 'R', 'T', 'R', 'C', 'K', 'P', '4'};
 constexpr uint64_t kEndMarker = 0x454e44434b50ULL;
 }  // namespace
