@@ -23,6 +23,7 @@ add_library(craterlab_engine STATIC
   scene/crater_prediction.cpp
   scene/crater_plan.cpp
   scene/lattice.cpp
+  scene/graded_lattice.cpp
   scene/particle_count.cpp
   measure/crater_profile.cpp
   measure/column_collapse.cpp

@@ -82,6 +82,11 @@ TEST(SceneErrors, EachKindGivesOneLineNamingTheFieldAndNonZeroExit) {
       {"support out of range", replaced("\"support\": 2.0", "\"support\": 9"), "resolution.support"},
       {"unknown viscosity scheme", replaced("\"support\": 2.0 },", "\"support\": 2.0 }, \"viscosity\": { \"scheme\": \"balsam\" },"), "viscosity.scheme"},
       {"alpha_min above alpha", replaced("\"support\": 2.0 },", "\"support\": 2.0 }, \"viscosity\": { \"scheme\": \"morris_monaghan\", \"alpha_min\": 2 },"), "viscosity.alpha_min"},
+      {"graded target in 3d", replaced("\"support\": 2.0 }", "\"support\": 2.0, \"graded_radius\": 0.04 }"), "resolution.graded_radius"},
+      {"h_far below h", replaced("\"support\": 2.0 }", "\"support\": 2.0, \"graded_radius\": 0.04, \"h_far\": 0.001 }"),
+       "resolution.h_far"},
+      {"grading ratio above 1.5", replaced("\"support\": 2.0 }", "\"support\": 2.0, \"graded_radius\": 0.04, \"grading_ratio\": 2 }"),
+       "resolution.grading_ratio"},
       {"target too small for the predicted crater", replaced(", \"allow_small_target\": true", ""), "target.radius"},
       {"auto radius without gravity", [] { auto t = replaced("\"radius\": 0.06", "\"radius\": \"auto\"");
          return t.replace(t.find("\"gravity\": 9.8"), 14, "\"gravity\": 0.0"); }(), "target.radius"},

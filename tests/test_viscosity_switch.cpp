@@ -13,6 +13,7 @@
 
 #include "run/simulation.hpp"
 #include "sph/integrator.hpp"
+#include "run_test_support.hpp"
 #include "test_support.hpp"
 
 using namespace crater;
@@ -134,20 +135,7 @@ Scene switchScene() {
   j["run"]["checkpoint_steps"] = 20;
   return parseScene(j);
 }
-void expectSameState(const Particles& a, const Particles& b) {
-  ASSERT_EQ(a.size(), b.size());
-  EXPECT_EQ(std::memcmp(a.x.data(), b.x.data(), a.size() * sizeof(Vec3)), 0);
-  EXPECT_EQ(std::memcmp(a.v.data(), b.v.data(), a.size() * sizeof(Vec3)), 0);
-  EXPECT_EQ(std::memcmp(a.u.data(), b.u.data(), a.size() * sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(a.visc_factor.data(), b.visc_factor.data(), a.size() * sizeof(double)), 0);
-}
-Particles runTo(const Scene& s, double t) {
-  Simulation sim(s);
-  sim.prepareTarget();
-  sim.strike();
-  sim.runUntil(t, false);
-  return sim.particles();
-}
+Particles runTo(const Scene& s, double t) { return testutil::runScene(s, t).particles(); }
 }  // namespace
 
 TEST(ViscositySwitch, RunIsThreadIndependentAndResumesBitIdentically) {
@@ -155,8 +143,9 @@ TEST(ViscositySwitch, RunIsThreadIndependentAndResumesBitIdentically) {
   omp_set_num_threads(1);
   const Particles one = runTo(s, 0.002);
   omp_set_num_threads(2);
-  const Particles two = runTo(s, 0.002);
-  expectSameState(one, two);
+  const Simulation whole = testutil::runScene(s, 0.002);
+  const Particles& two = whole.particles();
+  testutil::expectSameState(one, two);
   // The factor moved: 0.1 ms after the strike the shocked sand's is above the floor (0.1), the
   // projectile's stays at 1; by 2 ms, long after the shock, the sand's has decayed towards it.
   auto extremes = [](const Particles& P, double& sand_max, double& proj_min) {
@@ -176,16 +165,5 @@ TEST(ViscositySwitch, RunIsThreadIndependentAndResumesBitIdentically) {
   std::printf("2 ms: largest sand factor %.3f\n", sand_max);
   EXPECT_LT(sand_max, 0.15);
 
-  const std::string file = (std::filesystem::temp_directory_path() / "craterlab_switch_ckpt.bin").string();
-  Simulation first(s);  // runs part of the way, saving checkpoints, then "dies"
-  first.prepareTarget();
-  first.strike();
-  first.setCheckpointFile(file);
-  first.runUntil(0.00113, false);
-  ASSERT_NE(first.steps() % 20, 0) << "choose another stopping time";
-  Simulation second(s);
-  ASSERT_TRUE(second.loadCheckpoint(file));
-  second.runUntil(0.002, false);
-  std::filesystem::remove(file);
-  expectSameState(second.particles(), two);
+  testutil::expectResumeIsBitIdentical(s, 0.00113, 0.002, whole, "craterlab_switch");
 }

@@ -10,9 +10,10 @@
 namespace crater {
 
 namespace {
-// Format 4: the particles carry visc_factor (the viscosity switch) and the initial profile its
-// per-bin reach (the column deposit's edge); format 3 added the profile of every check.
-constexpr char kMagic[8] = {'C', 'R', 'T', 'R', 'C', 'K', 'P', '4'};
+// Format 5: the particles carry their smoothing length h (graded targets); format 4 added
+// visc_factor (the viscosity switch) and the initial profile's per-bin reach (the column
+// deposit's edge); format 3 the profile of every check.
+constexpr char kMagic[8] = {'C', 'R', 'T', 'R', 'C', 'K', 'P', '5'};
 constexpr uint64_t kEndMarker = 0x454e44434b50ULL;
 }  // namespace
 

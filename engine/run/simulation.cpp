@@ -239,6 +239,10 @@ ProfileOptions Simulation::profileOptions() const {
   ProfileOptions o;
   o.bin = scene_.h;
   o.r_max = targetReach(scene_.target);  // a wider floor carries the heap
+  // A graded target's surface is resolved at h within its graded radius only (its shells'
+  // rings are farther apart than the bins beyond): the crater is measured there, and the
+  // pre-impact level is that zone's (resolveScene keeps the predicted rim inside it).
+  if (scene_.graded()) o.r_max = std::min(o.r_max, scene_.graded_radius);
   // A particle with fewer than a quarter of a bulk particle's neighbours is airborne.
   const double rc = scene_.support;
   const double bulk = scene_.geometry == Geometry::RZ ? M_PI * rc * rc : 4.0 / 3.0 * M_PI * rc * rc * rc;

@@ -71,6 +71,7 @@ class Simulation {
   long escapedParticles() const;
   const Scene& scene() const { return scene_; }
   Particles& particles() { return P_; }
+  const Particles& particles() const { return P_; }
   RateEvaluator& evaluator() { return ev_; }
   const RunWatch& watch() const { return watch_; }
   void resetWatch() { watch_ = RunWatch{}; }

@@ -128,6 +128,11 @@ nlohmann::json planScene(const Scene& s) {
                          {"needed_m", need},
                          {"ok", p.known ? s.target.radius >= need : true},
                          {"allowed_small", s.run.allow_small_target}});  // the caller may add crater_run_refuses
+  if (s.graded())
+    j["checks"].push_back({{"check", "graded radius >= 2 x predicted crater radius (the fine lattice holds the crater)"},
+                           {"value_m", s.graded_radius},
+                           {"needed_m", 2.0 * (p.known ? p.radius : 0.0)},
+                           {"ok", p.known ? s.graded_radius >= 2.0 * p.radius : true}});
   if (s.projectile.present)
     j["checks"].push_back({{"check", "h below the projectile radius (docs/model.md 8)"},
                            {"value_m", s.h},
@@ -138,7 +143,8 @@ nlohmann::json planScene(const Scene& s) {
   j["cost"] = pc["cost"];
   j["model"] = modelName(s);
   if (!s.geometry_reason.empty()) j["geometry_auto"] = s.geometry_reason;
-  j["alternatives"] = alternatives(s);
+  // A graded target is built in rz only: no other model of it to offer.
+  j["alternatives"] = s.graded() ? nlohmann::json::array() : alternatives(s);
   return j;
 }
 

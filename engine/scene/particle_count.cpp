@@ -5,6 +5,7 @@
 #include <fstream>
 #include <string>
 
+#include "scene/graded_lattice.hpp"
 #include "scene/lattice.hpp"
 #include "scene/setup.hpp"
 
@@ -39,8 +40,20 @@ long rowCount(const LatticeAxis& ax, Pred pred) {
   return passing(std::max(ax.first, 0L), ax.last, +1, at) + passing(ax.first, std::min(ax.last, -1L), -1, at);
 }
 
+/// A graded target's points and wall points, from the points themselves (rz: few).
+void countGradedTarget(const Scene& s, ParticleCount& c) {
+  TargetSpec T = s.target;
+  T.shell = wallThickness(s);
+  for (const GradedPoint& g : gradedPoints(s, T.radius, T.shell)) {
+    const Placement p = classify(T, g.r, 0.0, g.z);
+    c.target += p.inside;
+    c.wall += p.inside && p.fixed;
+  }
+}
+
 /// The target's points and wall points, row by row.
 void countTarget(const Scene& s, ParticleCount& c) {
+  if (s.graded()) return countGradedTarget(s, c);
   TargetSpec T = s.target;
   T.shell = wallThickness(s);
   const bool rz = s.geometry == Geometry::RZ;
@@ -134,7 +147,7 @@ ParticleCount countParticles(const Scene& s) {
   const double nx = (rz || s.symmetry_x ? 1 : 2) * (hx / h + 1);
   const double ny = rz ? 1 : (s.symmetry_y ? 1 : 2) * (hy / h + 1);
   const double box = (d / h + 1) * nx * ny;  // the lattice points a row-by-row count visits
-  if (box > kExactLimit) {
+  if (box > kExactLimit && !s.graded()) {
     estimate(s, c);
   } else {
     countTarget(s, c);

@@ -54,6 +54,11 @@ nlohmann::json Scene::resolved() const {
   else
     j["projectile"] = nullptr;
   j["resolution"] = {{"h", h}, {"support", support}};
+  if (graded()) {  // only where given, as the jitter
+    j["resolution"]["graded_radius"] = graded_radius;
+    j["resolution"]["h_far"] = h_far;
+    j["resolution"]["grading_ratio"] = grading_ratio;
+  }
   if (jitter > 0.0) {  // only where given: the ids of unjittered scenes stay
     j["resolution"]["jitter"] = jitter;
     j["resolution"]["seed"] = seed;

@@ -179,6 +179,11 @@ Scene readScene(const nlohmann::json& j) {
     s.support = r.number("support", 2.0, 1.0, 5.0);
     s.jitter = r.number("jitter", 0.0, 0.0, 0.25);
     s.seed = r.integer("seed", 0, 0, 2147483647);
+    s.graded_radius = r.number("graded_radius", 0.0, 0.0, 100.0);
+    s.h_far = r.number("h_far", 4.0 * s.h, s.h, 100.0 * s.h);  // used only with graded_radius
+    s.grading_ratio = r.number("grading_ratio", 1.1, 1.0, 1.5);
+    if (s.graded() && !(s.grading_ratio > 1.0))
+      throw SceneError("resolution.grading_ratio: must lie in (1, 1.5] for a graded target");
     r.finish();
   }
   s.gravity = root.number("gravity", 9.8, 0.0, 1000.0);

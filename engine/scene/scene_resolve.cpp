@@ -76,6 +76,11 @@ std::string smallTargetProblem(const Scene& s) {
   return msg;
 }
 
+namespace {
+/// A graded target's fine lattice reaches at least this many predicted crater radii.
+constexpr double kGradedOverCrater = 2.0;
+}  // namespace
+
 void checkScene(const Scene& s) {
   if (!s.run.allow_small_target) {
     const std::string small = smallTargetProblem(s);
@@ -90,6 +95,26 @@ void checkScene(const Scene& s) {
   if (s.projectile.present && s.projectile.radius < 0.5 * s.h)
     throw SceneError("projectile.radius = " + std::to_string(s.projectile.radius) +
                      " is below half the smoothing length h; no particle would represent it");
+  if (s.graded() && s.target.shape != TargetShape::Hemisphere)
+    throw SceneError("resolution.graded_radius: a graded target is a hemisphere (its shells are the container's); "
+                     "give target.shape \"hemisphere\" or graded_radius 0");
+  if (s.graded() && s.geometry != Geometry::RZ)
+    throw SceneError("resolution.graded_radius: a graded target is built in geometry \"rz\" only (give 0 for 3d)");
+  if (s.graded() && s.projectile.present && s.graded_radius < 2.0 * s.projectile.radius)
+    throw SceneError("resolution.graded_radius = " + std::to_string(s.graded_radius) +
+                     " must be at least twice projectile.radius (the fine lattice holds the crater)");
+  if (s.graded() && !s.run.allow_small_target) {
+    // The crater and its rim (fitted out to 1.6 apparent radii) are measured on the fine lattice.
+    const CraterPrediction crater = predictCrater(s);
+    if (crater.known && s.graded_radius < kGradedOverCrater * crater.radius) {
+      char msg[320];
+      std::snprintf(msg, sizeof msg,
+                    "resolution.graded_radius = %.4g m is below %g x the predicted crater radius %.3g m (the crater "
+                    "is measured on the fine lattice): give at least %.3g m, or set run.allow_small_target",
+                    s.graded_radius, kGradedOverCrater, crater.radius, kGradedOverCrater * crater.radius);
+      throw SceneError(msg);
+    }
+  }
   const std::string too_big = resourceProblem(s);
   if (!too_big.empty()) throw SceneError(too_big);
 }

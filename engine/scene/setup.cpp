@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "scene/graded_lattice.hpp"
 #include "scene/lattice.hpp"
 #include "util/config_reader.hpp"
 
@@ -43,7 +44,31 @@ double jitterDraw(long seed, uint64_t n) {
 }
 }  // namespace
 
+namespace {
+/// The graded r-z target (graded_lattice.hpp): each ring's mass from its area, its smoothing
+/// length its spacing, the wall (wallThickness) in two layers at least.
+void buildGradedTarget(const Scene& s, const Material& m, Particles& P) {
+  const TargetSpec& T = s.target;  // a hemisphere (checkScene)
+  const double rho0 = m.granular.rho0();
+  uint64_t draws = 0;
+  TargetSpec here = T;
+  here.shell = wallThickness(s);  // its rings in two layers at least (gradedPoints)
+  for (const GradedPoint& g : gradedPoints(s, T.radius, here.shell)) {
+    const Placement pl = classify(here, g.r, 0.0, g.z);
+    if (!pl.inside) continue;
+    Vec3 at(g.r, 0.0, g.z);
+    if (s.jitter > 0.0 && !pl.fixed) {
+      at.x() += s.jitter * g.spacing * jitterDraw(s.seed, draws++);
+      at.z() += s.jitter * g.spacing * jitterDraw(s.seed, draws++);
+    }
+    const double rho = m.granular.density(rho0 * s.gravity * (-g.z));  // lithostatic, docs/model.md 5
+    P.add(at, Vec3::Zero(), rho, 2.0 * M_PI * at.x() * rho * g.area, kTargetMaterial, pl.fixed, kTarget, g.spacing);
+  }
+}
+}  // namespace
+
 void buildTarget(const Scene& s, const Material& m, Particles& P) {
+  if (s.graded()) return buildGradedTarget(s, m, P);
   TargetSpec T = s.target;
   T.shell = wallThickness(s);
   const double h = s.h;
@@ -71,7 +96,7 @@ void buildTarget(const Scene& s, const Material& m, Particles& P) {
           if (!rz) at.y() += s.jitter * h * jitterDraw(s.seed, draws++);
         }
         const double mass = rz ? 2.0 * M_PI * at.x() * rho * h * h : rho * h * h * h;
-        P.add(at, Vec3::Zero(), rho, mass, kTargetMaterial, pl.fixed, kTarget);
+        P.add(at, Vec3::Zero(), rho, mass, kTargetMaterial, pl.fixed, kTarget, h);
       }
     }
   }
@@ -98,7 +123,7 @@ size_t buildProjectile(const Scene& s, const Material& m, Particles& P) {
       for (double x : xs) {
         if (!insideProjectile(pr, x, y, k, h)) continue;
         const double mass = rz ? 2.0 * M_PI * x * rho * h * h : rho * h * h * h;
-        P.add(Vec3(x, y, zc), vel, rho, mass, kProjectileMaterial, false, kProjectile);
+        P.add(Vec3(x, y, zc), vel, rho, mass, kProjectileMaterial, false, kProjectile, h);
         ++added;
       }
   }
@@ -112,7 +137,7 @@ size_t buildProjectile(const Scene& s, const Material& m, Particles& P) {
     for (long k = 0; k < layers; ++k)
       for (double y : near_y)
         for (double x : near_x) {
-          P.add(Vec3(x, y, z0 + double(k) * h), vel, rho, 1.0, kProjectileMaterial, false, kProjectile);
+          P.add(Vec3(x, y, z0 + double(k) * h), vel, rho, 1.0, kProjectileMaterial, false, kProjectile, h);
           ++added;
         }
   }
@@ -134,6 +159,7 @@ SolverConfig solverConfigFor(const Scene& s, const Material& target) {
   SolverConfig c;
   c.geometry = s.geometry;
   c.h = s.h;
+  c.variable_h = s.graded();
   c.support = s.support;
   c.gravity = s.gravity;
   c.alpha = s.alpha;

@@ -88,7 +88,7 @@ void BlockIntegrator::boundMotion(size_t i, const RateEvaluator& ev) {
     reach = double(len_[i]) * tick_ * std::max(S.v[i].norm(), (S.v[i] + half * r0_.dv[i]).norm());
   }
   bool may = !ev.listBuilt(S.size()) ||
-             ev.distanceFromReference(i, S.x[i]) + reach > kBoundMargin * ev.halfSkin();
+             ev.distanceFromReference(i, S.x[i]) + reach > kBoundMargin * ev.halfSkin(i);
   for (const GhostRule& g : ev.config().ghosts) {
     const double q = S.x[i][g.axis];
     if (g.kind == GhostRule::Periodic && (q - reach <= g.lo || q + reach >= g.hi)) may = true;

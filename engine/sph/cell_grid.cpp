@@ -69,4 +69,17 @@ int CellGrid::neighbourRanges(size_t c, Ranges& out) const {
   return count;
 }
 
+void CellGrid::neighbourRanges(size_t c, double reach, std::vector<Range>& out) const {
+  out.clear();
+  const int64_t m = int64_t(std::ceil(reach / cell_));
+  const int64_t ix = int64_t(c) % n_[0], iy = (int64_t(c) / n_[0]) % n_[1], iz = int64_t(c) / (n_[0] * n_[1]);
+  const int64_t x0 = std::max<int64_t>(ix - m, 0), x1 = std::min<int64_t>(ix + m, n_[0] - 1);
+  for (int64_t z = std::max<int64_t>(iz - m, 0); z <= std::min<int64_t>(iz + m, n_[2] - 1); ++z)
+    for (int64_t y = std::max<int64_t>(iy - m, 0); y <= std::min<int64_t>(iy + m, n_[1] - 1); ++y) {
+      const size_t row = size_t((z * n_[1] + y) * n_[0]);
+      const uint32_t b = cell_start_[row + x0], e = cell_start_[row + x1 + 1];
+      if (b != e) out.push_back(Range{b, e});
+    }
+}
+
 }  // namespace crater

@@ -34,6 +34,9 @@ class CellGrid {
   uint32_t cellStart(size_t c) const { return cell_start_[c]; }
   /// The candidate ranges (sorted positions) around cell c; returns their count.
   int neighbourRanges(size_t c, Ranges& out) const;
+  /// The candidate ranges within `reach` of any point of cell c (a window of
+  /// ceil(reach / cell) cells each way: a search wider than the grid's radius).
+  void neighbourRanges(size_t c, double reach, std::vector<Range>& out) const;
 
  private:
   double cell_ = 1.0;

@@ -46,14 +46,29 @@ bool RateEvaluator::needsRebuild(const Particles& P) const {
   bool moved = false;
 #pragma omp parallel for schedule(static) reduction(|| : moved)
   for (size_t i = 0; i < P.size(); ++i)
-    if ((P.x[i] - x_ref_[i]).squaredNorm() > moved_lim2_) moved = true;
+    if ((P.x[i] - x_ref_[i]).squaredNorm() > moved_lim2_[i]) moved = true;
   return moved;
+}
+
+double RateEvaluator::searchReach(double h_i) const {
+  return (cfg_.support * (1.0 + GaussianKernel::kTieTolerance) + kSkin) * 0.5 * (h_i + h_max_);
 }
 
 void RateEvaluator::rebuild(const Particles& P) {
   ++rebuilds_;
   const size_t n = P.size();
-  const double reach = kernel_.radius() + kSkin * cfg_.h;
+  // Each particle's skin in its own h; a pair is a candidate within (support + skin) h_ab, and
+  // stays valid while each has moved less than half its own skin (their sum is kSkin h_ab).
+  hmove_.resize(n);
+  moved_lim2_.resize(n);
+  h_max_ = cfg_.h;
+  for (size_t i = 0; i < n; ++i) {
+    hmove_[i] = smoothingLength(P, i);
+    moved_lim2_[i] = std::pow(0.5 * kSkin * hmove_[i], 2);
+    h_max_ = std::max(h_max_, hmove_[i]);
+  }
+  // The ghosts and the grid's cells at the widest pair's reach (the uniform one: h_max = h).
+  const double reach = cfg_.variable_h ? searchReach(h_max_) : kernel_.radius() + kSkin * cfg_.h;
   x_ref_ = P.x;
   // Ghosts of the particles within reach of a boundary. Rules apply in order to real
   // particles and to the ghosts of earlier rules, so two planes also give the corner images.
@@ -91,7 +106,8 @@ void RateEvaluator::rebuild(const Particles& P) {
       }
     }
   }
-  grid_.build(pos, reach, cfg_.geometry == Geometry::RZ);
+  // Variable h: cells at the finest pair's reach, each particle searching as wide as it needs.
+  grid_.build(pos, kernel_.radius() + kSkin * cfg_.h, cfg_.geometry == Geometry::RZ);
   const size_t total = pos.size();
   packed_src_.resize(total);
   std::vector<uint32_t> slot_of(total);
@@ -115,9 +131,13 @@ void RateEvaluator::rebuild(const Particles& P) {
       if (grid_.cellStart(mid) <= ki) lo = mid; else hi = mid;
     }
     while (grid_.cellStart(lo + 1) <= ki) ++lo;
+    auto& L = lists[r];
+    if (cfg_.variable_h) {
+      addVariableCandidates(P, lo, ki, pos, L);
+      continue;
+    }
     CellGrid::Ranges ranges;
     const int nr = grid_.neighbourRanges(lo, ranges);
-    auto& L = lists[r];
     for (int q = 0; q < nr; ++q)
       for (uint32_t kj = ranges[q].begin; kj < ranges[q].end; ++kj) {
         if (kj == ki) continue;
@@ -128,6 +148,28 @@ void RateEvaluator::rebuild(const Particles& P) {
   for (size_t r = 0; r < real_slots_.size(); ++r) row_of_[packed_src_[real_slots_[r]]] = uint32_t(r);
   indexGhostSlots(n);
   flatten(lists, list_start_, list_);
+}
+
+void RateEvaluator::addVariableCandidates(const Particles& P, size_t cell, uint32_t ki, const std::vector<Vec3>& pos,
+                                          std::vector<uint32_t>& L) const {
+  // Candidates j of particle i within (support + skin) h_ab, in the grid's sorted order; the
+  // reach is symmetric in the pair, so both rows hold the pair or neither does.
+  const size_t n = P.size();
+  auto hOf = [&](uint32_t k) {
+    const uint32_t s = packed_src_[k];
+    return hmove_[s < n ? s : ghosts_[s - n].src];
+  };
+  const Vec3& xi = pos[packed_src_[ki]];
+  const double hi = hOf(ki);
+  const double per_h = cfg_.support * (1.0 + GaussianKernel::kTieTolerance) + kSkin;
+  thread_local std::vector<CellGrid::Range> ranges;
+  grid_.neighbourRanges(cell, searchReach(hi), ranges);
+  for (const CellGrid::Range& q : ranges)
+    for (uint32_t kj = q.begin; kj < q.end; ++kj) {
+      if (kj == ki) continue;
+      const double reach = per_h * 0.5 * (hi + hOf(kj));
+      if ((pos[packed_src_[kj]] - xi).squaredNorm() < reach * reach) L.push_back(kj);
+    }
 }
 
 }  // namespace crater

@@ -21,7 +21,15 @@ namespace crater {
 /// Constants of one evaluation's pair loop.
 struct PairConstants {
   double h, h2, rc2, norm, inv_h2, alpha, beta, axis_r;
+  /// Variable h (docs/model.md 1c): the pair's h_ab = (h_a + h_b) / 2 sets the kernel; its
+  /// cut-off is cut2 h_ab^2 and its normalisation norm1 / h_ab^dim.
+  double cut2 = 0.0, norm1 = 0.0;
+  int dim = 3;
 };
+
+/// The pair's smoothing length h_ab = (h_a + h_b) / 2 (docs/model.md 1c): one kernel for both
+/// directions of the pair, so its gradient is antisymmetric and momentum is conserved.
+inline Lanes pairH(double h_a, Lanes h_b) { return 0.5 * (h_a + h_b); }
 
 /// The sums over one particle's neighbours (docs/model.md 1).
 struct PairSums {
@@ -73,6 +81,8 @@ class NeighbourSet {
  public:
   /// The candidates list[0 .. count) of particle a in packed that lie within the cut-off
   /// (r^2 < rc2, the truncated kernel of docs/model.md 1).
+  /// With VarH the cut-off is the pair's, rc2 h_ab^2 (rc2 then in units of h^2).
+  template <bool VarH = false>
   void gather(const NeighbourData& a, const std::vector<NeighbourData>& packed, const uint32_t* list, size_t count,
               double rc2) {
     ptr_.resize(count + kLanes);
@@ -81,7 +91,8 @@ class NeighbourSet {
       const NeighbourData* b = &packed[list[q]];
       const double dx = a.x - b->x, dy = a.y - b->y, dz = a.z - b->z;
       ptr_[n] = b;
-      n += dx * dx + dy * dy + dz * dz < rc2;  // branch-free: kept when inside
+      const double hab = VarH ? 0.5 * (a.h + b->h) : 1.0;
+      n += dx * dx + dy * dy + dz * dz < rc2 * hab * hab;  // branch-free: kept when inside
     }
     size_ = n;
     pad_ = a;
@@ -91,13 +102,20 @@ class NeighbourSet {
   /// W / norm = exp(-r^2 / h^2) of every neighbour, into kernel(): a pass of its own, whose
   /// chunks are independent, so that the series of gaussianExp overlaps across neighbours
   /// instead of stalling the pair terms behind it.
+  /// With VarH, inv_h2 is ignored: each pair's is 1 / h_ab^2.
+  template <bool VarH = false>
   void computeKernel(const NeighbourData& a, double inv_h2) {
     w_.resize(padded());
     for (size_t q0 = 0; q0 < padded(); q0 += kLanes) {
       const NeighbourData* const* b = at(q0);
       const Lanes dx = a.x - field(b, &NeighbourData::x), dy = a.y - field(b, &NeighbourData::y),
                   dz = a.z - field(b, &NeighbourData::z);
-      const Lanes e = gaussianExp(-(dx * dx + dy * dy + dz * dz) * inv_h2);
+      Lanes ih2 = broadcast(inv_h2);
+      if constexpr (VarH) {
+        const Lanes hab = pairH(a.h, field(b, &NeighbourData::h));
+        ih2 = 1.0 / (hab * hab);
+      }
+      const Lanes e = gaussianExp(-(dx * dx + dy * dy + dz * dz) * ih2);
       std::memcpy(w_.data() + q0, &e, sizeof e);
     }
   }
@@ -139,12 +157,13 @@ inline void addGradients(const PairGeometry& g, Lanes Vj, Lanes mB, LaneSums& s)
 /// 0 for the others. c_a, c_b: bulk sound speeds; rho_a, rho_b: densities; f_a, f_b: the
 /// viscosity factors alpha_i / alpha (docs/model.md 1b), whose pair mean scales alpha and beta
 /// alike (1 with the published scheme, where the product is exact and the sums unchanged).
-inline Lanes viscosity(const PairConstants& k, const PairGeometry& g, double c_a, Lanes c_b, double rho_a,
-                       Lanes rho_b, double f_a, Lanes f_b, LaneSums& s) {
+/// hab, hab2: the pair's smoothing length and its square (k.h, k.h2 on a uniform lattice).
+inline Lanes viscosity(const PairConstants& k, const PairGeometry& g, Lanes hab, Lanes hab2, double c_a, Lanes c_b,
+                       double rho_a, Lanes rho_b, double f_a, Lanes f_b, LaneSums& s) {
   const Lanes vr = -(g.dvx * g.dx + g.dvy * g.dy + g.dvz * g.dz);
   const Lanes zero = {};
   const auto approaching = vr < 0.0;
-  const Lanes mu = k.h * vr / (g.r2 + 0.01 * k.h2);
+  const Lanes mu = hab * vr / (g.r2 + 0.01 * hab2);
   s.mu_max = maxLanes(s.mu_max, approaching ? -mu : zero);
   const Lanes Pi = (-k.alpha * mu * 0.5 * (c_a + c_b) + k.beta * mu * mu) / (0.5 * (rho_a + rho_b));
   return approaching ? Pi * (0.5 * (f_a + f_b)) : zero;
@@ -200,7 +219,7 @@ inline void addMomentumRZ(const PairGeometry& g, Lanes mj, const Lanes t[6], dou
 /// radius of a in rz), added to the sums: continuity and the velocity gradient, momentum and
 /// energy, Monaghan viscosity. RZ is the geometry, a compile-time policy: in 3d the ring
 /// weights are 1 and drop out exactly.
-template <bool RZ>
+template <bool RZ, bool VarH = false>
 inline void addPairs(const NeighbourData& a, const NeighbourSet& nb, size_t q0, const PairConstants& k,
                      double inv_ri, double ri, LaneSums& s) {
   const NeighbourData* const* b = nb.at(q0);
@@ -209,8 +228,17 @@ inline void addPairs(const NeighbourData& a, const NeighbourSet& nb, size_t q0, 
   g.dx = a.x - bx; g.dy = a.y - field(b, &NeighbourData::y); g.dz = a.z - field(b, &NeighbourData::z);
   g.r2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz;
   s.cs_max = maxLanes(s.cs_max, field(b, &NeighbourData::cs));
-  const Lanes W = k.norm * nb.kernel(q0);
-  g.F = -2.0 * k.inv_h2 * W;
+  Lanes hab = broadcast(k.h), hab2 = broadcast(k.h2), norm = broadcast(k.norm), ih2 = broadcast(k.inv_h2);
+  if constexpr (VarH) {
+    // docs/model.md 1c: W(r, h_ab), its normalisation (1 / (h_ab sqrt(pi)))^dim.
+    hab = pairH(a.h, field(b, &NeighbourData::h));
+    hab2 = hab * hab;
+    ih2 = 1.0 / hab2;
+    const Lanes ih = 1.0 / hab;
+    norm = k.dim == 2 ? k.norm1 * ih2 : k.norm1 * ih2 * ih;
+  }
+  const Lanes W = norm * nb.kernel(q0);
+  g.F = -2.0 * ih2 * W;
   g.gx = g.F * g.dx; g.gy = g.F * g.dy; g.gz = g.F * g.dz;
   const Lanes bvx = field(b, &NeighbourData::vx);
   g.dvx = bvx - a.vx; g.dvy = field(b, &NeighbourData::vy) - a.vy; g.dvz = field(b, &NeighbourData::vz) - a.vz;
@@ -223,7 +251,7 @@ inline void addPairs(const NeighbourData& a, const NeighbourSet& nb, size_t q0, 
   const Lanes rj = RZ ? maxLanes(absLanes(bx), broadcast(k.axis_r)) : broadcast(1.0);  // regularised |r_j|
   const Lanes wj = rj * inv_ri;
   addGradients(g, RZ ? bV * wj : bV, RZ ? bm * wj : bm, s);
-  const Lanes Pi = viscosity(k, g, a.c, field(b, &NeighbourData::c), a.rho, field(b, &NeighbourData::rho), a.vf,
+  const Lanes Pi = viscosity(k, g, hab, hab2, a.c, field(b, &NeighbourData::c), a.rho, field(b, &NeighbourData::rho), a.vf,
                              field(b, &NeighbourData::vf), s);
   Lanes t[6];
   for (int c = 0; c < 6; ++c) t[c] = a.T[c] + stressField(b, c);

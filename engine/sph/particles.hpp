@@ -28,6 +28,10 @@ struct Particles {
   /// Monaghan (1997) switch otherwise.
   std::vector<double> visc_factor;
   std::vector<Mat3> S;           ///< deviatoric stress (symmetric, trace-free)
+  /// Smoothing length [m]: the lattice spacing the particle was cut from (a graded target's
+  /// grows away from the impact, docs/model.md 1c), fixed for the run. Read by the solver only
+  /// with SolverConfig::variable_h; a uniform run uses SolverConfig::h everywhere.
+  std::vector<double> h;
   std::vector<double> mass;      ///< physical mass: the particle (3d) or the whole ring (rz) [kg]
   std::vector<uint8_t> material; ///< index into the run's material table
   std::vector<uint8_t> fixed;    ///< 1: container wall, held in place
@@ -36,16 +40,16 @@ struct Particles {
 
   /// The field registry: every per-particle array, in one order (the checkpoint's), with its
   /// name and the name it has in VTK snapshots (nullptr: not written as such).
-  static constexpr std::array<const char*, 13> kFieldNames = {
-      "x", "v", "rho", "u", "u_viscous", "u_deviatoric", "visc_factor", "S", "mass", "material", "fixed", "body", "id"};
-  static constexpr std::array<const char*, 13> kVtkNames = {
+  static constexpr std::array<const char*, 14> kFieldNames = {
+      "x", "v", "rho", "u", "u_viscous", "u_deviatoric", "visc_factor", "S", "h", "mass", "material", "fixed", "body", "id"};
+  static constexpr std::array<const char*, 14> kVtkNames = {
       nullptr, "velocity", "density", "internal_energy", "viscous_heat", "deviatoric_work", "viscosity_factor",
-      nullptr, "mass", nullptr, "fixed", "body", nullptr};
+      nullptr, "smoothing_length", "mass", nullptr, "fixed", "body", nullptr};
   auto fields() {
-    return std::tie(x, v, rho, u, u_viscous, u_deviatoric, visc_factor, S, mass, material, fixed, body, id);
+    return std::tie(x, v, rho, u, u_viscous, u_deviatoric, visc_factor, S, h, mass, material, fixed, body, id);
   }
   auto fields() const {
-    return std::tie(x, v, rho, u, u_viscous, u_deviatoric, visc_factor, S, mass, material, fixed, body, id);
+    return std::tie(x, v, rho, u, u_viscous, u_deviatoric, visc_factor, S, h, mass, material, fixed, body, id);
   }
   /// f(index, array) for every field, in registry order.
   template <class F>
@@ -58,7 +62,9 @@ struct Particles {
   auto evolvedScalars() const { return std::tie(rho, u, u_viscous, u_deviatoric, visc_factor); }
 
   size_t size() const { return x.size(); }
-  void add(const Vec3& pos, const Vec3& vel, double density, double m, uint8_t mat, bool is_fixed, Body b) {
+  /// Adds a particle; `smoothing` is its h (0: the run's uniform h, set by the caller's config).
+  void add(const Vec3& pos, const Vec3& vel, double density, double m, uint8_t mat, bool is_fixed, Body b,
+           double smoothing = 0.0) {
     const size_t i = size();
     forEachField([](size_t, auto& a) { a.emplace_back(); });
     x[i] = pos;
@@ -67,6 +73,7 @@ struct Particles {
     u[i] = u_viscous[i] = u_deviatoric[i] = 0.0;
     visc_factor[i] = 1.0;
     S[i].setZero();
+    h[i] = smoothing;
     mass[i] = m;
     material[i] = mat;
     fixed[i] = is_fixed ? 1 : 0;

@@ -12,8 +12,7 @@
 namespace crater {
 
 RateEvaluator::RateEvaluator(SolverConfig cfg, std::vector<Material> materials)
-    : cfg_(std::move(cfg)), materials_(std::move(materials)), kernel_(cfg_.h, cfg_.support, cfg_.dim()),
-      moved_lim2_(std::pow(0.5 * kSkin * cfg_.h, 2)) {}
+    : cfg_(std::move(cfg)), materials_(std::move(materials)), kernel_(cfg_.h, cfg_.support, cfg_.dim()) {}
 
 double RateEvaluator::sphMass(const Particles& P, size_t i) const {
   if (cfg_.geometry == Geometry::RZ) return P.mass[i] / (2.0 * M_PI * std::max(P.x[i].x(), cfg_.axisRadius()));
@@ -59,6 +58,7 @@ void RateEvaluator::packParticle(const Particles& P, size_t i) {
   d.c = eos_.c[i];
   d.cs = eos_.c_signal[i];
   d.vf = cfg_.viscosity_switch ? P.visc_factor[i] : 1.0;
+  d.h = smoothingLength(P, i);
   const double ir2 = 1.0 / (d.rho * d.rho);
   d.pr = eos_.p[i] * ir2;
   const Mat3& S = P.S[i];
@@ -119,22 +119,38 @@ void RateEvaluator::packSome(const Particles& P, Rates& out, const std::vector<u
 void RateEvaluator::evaluate(const Particles& P, Rates& out) {
   if (needsRebuild(P)) rebuild(P);
   packAll(P, out);
-  if (cfg_.geometry == Geometry::RZ) pairLoop<true>(P, out, nullptr);
-  else pairLoop<false>(P, out, nullptr);
+  runPairLoop(P, out, nullptr);
 }
 
 void RateEvaluator::evaluate(const Particles& P, Rates& out, const std::vector<uint32_t>& active,
                              const std::vector<uint32_t>* needed, const std::vector<double>* pressure) {
   if (needed) packSome(P, out, *needed, pressure);
   else packAll(P, out, pressure);
-  if (cfg_.geometry == Geometry::RZ) pairLoop<true>(P, out, &active);
-  else pairLoop<false>(P, out, &active);
+  runPairLoop(P, out, &active);
 }
 
-template <bool RZ>
+void RateEvaluator::runPairLoop(const Particles& P, Rates& out, const std::vector<uint32_t>* active) {
+  const bool rz = cfg_.geometry == Geometry::RZ;
+  if (cfg_.variable_h) {
+    if (rz) pairLoop<true, true>(P, out, active);
+    else pairLoop<false, true>(P, out, active);
+  } else {
+    if (rz) pairLoop<true, false>(P, out, active);
+    else pairLoop<false, false>(P, out, active);
+  }
+}
+
+template <bool RZ, bool VarH>
 void RateEvaluator::pairLoop(const Particles& P, Rates& out, const std::vector<uint32_t>* active) {
-  const PairConstants k{cfg_.h, cfg_.h * cfg_.h, kernel_.radius2(), kernel_.norm(), kernel_.invH2(),
-                        cfg_.alpha, cfg_.beta, cfg_.axisRadius()};
+  PairConstants k{cfg_.h, cfg_.h * cfg_.h, kernel_.radius2(), kernel_.norm(), kernel_.invH2(),
+                  cfg_.alpha, cfg_.beta, cfg_.axisRadius()};
+  if (VarH) {
+    // The cut-off in units of h_ab^2 and the normalisation without h (docs/model.md 1c).
+    const double rc = cfg_.support * (1.0 + GaussianKernel::kTieTolerance);
+    k.rc2 = rc * rc;
+    k.norm1 = std::pow(1.0 / std::sqrt(M_PI), cfg_.dim());
+    k.dim = cfg_.dim();
+  }
   // The rates of the q-th particle (of the list, or of the sorted order); returns its step.
   const size_t count = active ? active->size() : real_slots_.size();
   auto one = [&](size_t q, NeighbourSet& nb) {
@@ -142,12 +158,12 @@ void RateEvaluator::pairLoop(const Particles& P, Rates& out, const std::vector<u
     const uint32_t ki = real_slots_[r];
     const size_t i = packed_src_[ki];
     const NeighbourData& a = packed_[ki];
-    nb.gather(a, packed_, list_.data() + list_start_[r], list_start_[r + 1] - list_start_[r], k.rc2);
-    nb.computeKernel(a, k.inv_h2);
+    nb.gather<VarH>(a, packed_, list_.data() + list_start_[r], list_start_[r + 1] - list_start_[r], k.rc2);
+    nb.computeKernel<VarH>(a, k.inv_h2);
     const double inv_ri = RZ ? 1.0 / std::max(a.x, k.axis_r) : 1.0;
     const double ri = 1.0 / inv_ri;  // r-z: the regularised radius of i (as the weights see it)
     LaneSums lanes;
-    for (size_t q0 = 0; q0 < nb.padded(); q0 += kLanes) addPairs<RZ>(a, nb, q0, k, inv_ri, ri, lanes);
+    for (size_t q0 = 0; q0 < nb.padded(); q0 += kLanes) addPairs<RZ, VarH>(a, nb, q0, k, inv_ri, ri, lanes);
     const PairSums s = lanes.total(int(nb.size()));
     neighbours_[i] = s.count;
     out.dt[i] = finishParticle<RZ>(P, i, a, s, out);
@@ -231,7 +247,7 @@ double RateEvaluator::viscosityFactorRate(const Particles& P, size_t i, double d
   if (!cfg_.viscosity_switch || P.body[i] == kProjectile) return 0.0;
   const double f = P.visc_factor[i];
   const double source = std::max(-div, 0.0) * (1.0 - f);
-  return source - (f - cfg_.visc_factor_min) * cfg_.switch_decay * eos_.c_signal[i] / cfg_.h;
+  return source - (f - cfg_.visc_factor_min) * cfg_.switch_decay * eos_.c_signal[i] / smoothingLength(P, i);
 }
 
 Mat3 RateEvaluator::strainRateGradient(const Particles& P, size_t i, const Mat3& Ap, const double M[6],
@@ -260,7 +276,7 @@ double RateEvaluator::stableStep(const Particles& P, size_t i, double div, doubl
   // steps the signal speed is the fastest among the particle and its neighbours: a shock's
   // stiffened sand (c ~ 1 km/s at tens of MPa) sets the step of the quiet sand it is about to
   // reach, as the one global step (the minimum over all particles) does implicitly.
-  const double h = cfg_.h;
+  const double h = smoothingLength(P, i);  // a coarse particle of a graded target steps longer
   const double cs = cfg_.neighbour_signal ? std::max(eos_.c_signal[i], cs_max) : eos_.c_signal[i];
   double dt_i = cfg_.cfl * h / (cs + h * std::abs(div));
   // Viscous limit (Monaghan 1989 terms) beside, not on top of, the Courant signal speed, so that

@@ -23,6 +23,7 @@ struct NeighbourData {
   double cs;     ///< signal speed of the time step (the projectile's P-wave, the sand's floored c)
   double pr;     ///< p / rho^2
   double vf;     ///< viscosity factor alpha_i / alpha (1 with the published scheme)
+  double h;      ///< smoothing length (SolverConfig::h unless variable_h)
   double T[6];   ///< sigma / rho^2: xx, yy, zz, xy, xz, yz
 };
 
@@ -58,14 +59,19 @@ class RateEvaluator {
   }
   /// Particle i has moved more than half the skin since the last rebuild.
   bool movedFar(const Particles& P, size_t i) const {
-    return x_ref_.size() != P.size() || (P.x[i] - x_ref_[i]).squaredNorm() > moved_lim2_;
+    return x_ref_.size() != P.size() || (P.x[i] - x_ref_[i]).squaredNorm() > moved_lim2_[i];
   }
   /// The list was built for n particles (it may still need a rebuild: movedFar).
   bool listBuilt(size_t n) const { return x_ref_.size() == n; }
   /// How far x is from particle i's position at the last rebuild [m] (listBuilt first).
   double distanceFromReference(size_t i, const Vec3& x) const { return (x - x_ref_[i]).norm(); }
-  /// Half the skin [m]: the list holds while no particle has moved farther than this.
-  double halfSkin() const { return 0.5 * kSkin * cfg_.h; }
+  /// Half the skin of particle i [m]: the list holds while no particle has moved farther than
+  /// its own (kSkin of its h: with variable h a pair's skin is kSkin h_ab, the sum of halves).
+  double halfSkin(size_t i) const { return 0.5 * kSkin * hmove_[i]; }
+  /// Particle i's smoothing length as the solver uses it.
+  double smoothingLength(const Particles& P, size_t i) const {
+    return cfg_.variable_h && P.h[i] > 0.0 ? P.h[i] : cfg_.h;
+  }
   /// f(j) for every neighbour-list candidate j of particle i (real indices; a ghost stands for
   /// its source), as of the last evaluation.
   template <class F>
@@ -117,11 +123,16 @@ class RateEvaluator {
   std::vector<uint32_t> row_of_;       ///< real index -> its row of list_start_
   std::vector<uint32_t> ghost_start_, ghost_slots_;  ///< per real index: the packed slots of its ghosts
   std::vector<Vec3> x_ref_;            ///< positions at the last rebuild
-  double moved_lim2_ = 0.0;            ///< (half the skin)^2
+  std::vector<double> hmove_;          ///< per particle: the h its half skin is measured in
+  std::vector<double> moved_lim2_;     ///< per particle: (its half skin)^2
+  double h_max_ = 0.0;                 ///< the largest smoothing length at the last rebuild
   std::vector<int> neighbours_;
   long rebuilds_ = 0;
   bool needsRebuild(const Particles& P) const;
   void rebuild(const Particles& P);
+  /// Variable h: particle ki's (sorted slot) candidates from the cells around `cell` (rebuild).
+  void addVariableCandidates(const Particles& P, size_t cell, uint32_t ki, const std::vector<Vec3>& pos,
+                             std::vector<uint32_t>& L) const;
   /// ghost_start_, ghost_slots_ from the packed slots of the ghosts (rebuild).
   void indexGhostSlots(size_t n);
   NeighbourData ghostData(const Ghost& g) const;
@@ -138,8 +149,10 @@ class RateEvaluator {
                 const std::vector<double>* pressure);
   /// The gather loop over the neighbours of every real particle, or of the listed ones (RZ: the
   /// geometry).
-  template <bool RZ>
+  template <bool RZ, bool VarH>
   void pairLoop(const Particles& P, Rates& out, const std::vector<uint32_t>* active);
+  /// pairLoop for this geometry and smoothing-length policy.
+  void runPairLoop(const Particles& P, Rates& out, const std::vector<uint32_t>* active);
   /// A particle's rates from its neighbour sums; returns its stable step.
   template <bool RZ>
   double finishParticle(const Particles& P, size_t i, const NeighbourData& a, const PairSums& s,
@@ -148,6 +161,9 @@ class RateEvaluator {
   double viscosityFactorRate(const Particles& P, size_t i, double div) const;
   Mat3 strainRateGradient(const Particles& P, size_t i, const Mat3& Ap, const double M[6], double hoop) const;
   double stableStep(const Particles& P, size_t i, double div, double mu_max, double cs_max, const Vec3& acc) const;
+  /// The list's search radius for particle i: kernel cut-off plus skin at h_ab with the
+  /// largest h (every pair's reach, (support + skin) h_ab, is within it).
+  double searchReach(double h_i) const;
 };
 
 }  // namespace crater

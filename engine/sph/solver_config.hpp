@@ -18,7 +18,10 @@ struct GhostRule {
 
 struct SolverConfig {
   Geometry geometry = Geometry::ThreeD;
-  double h = 0.005;
+  double h = 0.005;                 ///< the smoothing length (a graded target's finest)
+  /// Each particle's own h (Particles::h, a graded target), pairs at h_ab = (h_a + h_b) / 2
+  /// (docs/model.md 1c). false: h everywhere (the code path is the uniform one, bit for bit).
+  bool variable_h = false;
   double support = 2.0;
   double gravity = 9.8;
   double alpha = 1.0, beta = 2.0;   ///< Monaghan viscosity (the coefficients' maxima with the switch)
