@@ -4,6 +4,7 @@
 /// run killed after a checkpoint and resumed against the uninterrupted one.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -27,6 +28,24 @@ inline void expectSameState(const Particles& a, const Particles& b) {
   ASSERT_EQ(a.size(), b.size());
   const auto fa = fieldBytes(a), fb = fieldBytes(b);
   for (size_t k = 0; k < fa.size(); ++k) EXPECT_TRUE(fa[k] == fb[k]) << "field " << Particles::kFieldNames[k] << " differs";
+}
+
+/// An unstruck target (scene j without its projectile), settled, watched over 50 ms: its
+/// largest speed and acceleration below 1 cm/s and 0.1 g (issue 2's bounds).
+inline void expectQuiet(nlohmann::json j, const std::string& label) {
+  j["projectile"] = nullptr;
+  j["run"]["end_time"] = 0.05;
+  Simulation sim(parseScene(j));
+  sim.prepareTarget();
+  sim.strike();
+  sim.resetWatch();
+  sim.runUntil(0.05, false);
+  const auto& w = sim.watch();
+  std::printf("[%s] unstruck target over 50 ms: %zu particles, max speed %.3g m/s, max acceleration %.3g m/s^2 "
+              "(%.3g g), %ld steps, settle %.3g s\n", label.c_str(), sim.particles().size(), w.max_speed_target,
+              w.max_accel_target, w.max_accel_target / 9.8, sim.steps(), sim.settleTime());
+  EXPECT_LT(w.max_speed_target, 0.01);
+  EXPECT_LT(w.max_accel_target, 0.1 * 9.8);
 }
 
 /// Settle, strike and run scene s to t.

@@ -85,19 +85,13 @@ TEST(GradedTarget, FreeCollisionAcrossTheGradingKeepsMomentumToRoundOff) {
   cfg.variable_h = true;
   RateEvaluator ev(cfg, {sand, testutil::polycarbonate()});
   Integrator integ;
-  Vec3 p0 = Vec3::Zero();
   double scale = 0.0;
-  for (size_t i = 0; i < P.size(); ++i) {
-    p0 += P.mass[i] * P.v[i];
-    scale += P.mass[i] * P.v[i].norm();
-  }
+  const Vec3 p0 = testutil::momentum(P, &scale);
   for (int s = 0; s < 300; ++s) integ.step(P, ev, 1.0);
-  Vec3 p1 = Vec3::Zero();
+  const Vec3 p1 = testutil::momentum(P);
   double moved = 0.0;
-  for (size_t i = 0; i < P.size(); ++i) {
-    p1 += P.mass[i] * P.v[i];
+  for (size_t i = 0; i < P.size(); ++i)
     if (P.body[i] == kTarget && P.x[i].z() < -4 * 0.002) moved = std::max(moved, P.v[i].norm());
-  }
   EXPECT_GT(moved, 1.0) << "the collision reached the coarse layers";
   EXPECT_LT((p1 - p0).norm(), 1e-13 * scale);
 }
@@ -229,28 +223,15 @@ TEST(GradedTarget, ASphericalPWaveCrossesTheGradingWithoutReflection) {
               vp, incident, reflected, 100 * reflected / incident, probe, tu, tg, 100 * (tg / tu - 1), gb.P.size(),
               ub.P.size());
   EXPECT_GT(incident, 0.0);
-  // The aim (issue 36) is 2%; measured 4.1% here, and 6.1% off the shells with no grading at all
-  // (h_far = h): the square lattice's junction with the shells, not the growth of h, reflects it
-  // (docs/validation.md, graded target). This bound holds what is measured, not the aim.
+  // The aim (issue 36) is 2%; measured 4.5% here (an earlier lattice: 6.1% off shells with no
+  // growth of h at all): the square lattice's junction with the shells reflects, not the growth
+  // of h (docs/validation.md, graded target). This bound holds what is measured, not the aim.
   EXPECT_LT(reflected, 0.05 * incident);
   EXPECT_NEAR(tg / tu, 1.0, 0.03);
 }
 
 // The graded target settles as quietly as the uniform one (test_quiet_target's bounds).
-TEST(GradedTarget, AnUnstruckGradedTargetStaysQuiet) {
-  auto j = gradedImpact(0.05);
-  j["projectile"] = nullptr;
-  Simulation sim(parseScene(j));
-  sim.prepareTarget();
-  sim.strike();
-  sim.resetWatch();
-  sim.runUntil(0.05, false);
-  const auto& w = sim.watch();
-  std::printf("graded, unstruck over 50 ms: %zu particles, max speed %.3g m/s, max acceleration %.3g m/s^2\n",
-              sim.particles().size(), w.max_speed_target, w.max_accel_target);
-  EXPECT_LT(w.max_speed_target, 0.01);
-  EXPECT_LT(w.max_accel_target, 0.1 * 9.8);
-}
+TEST(GradedTarget, AnUnstruckGradedTargetStaysQuiet) { testutil::expectQuiet(gradedImpact(0.05), "graded rz"); }
 
 TEST(GradedTarget, AQuickImpactKeepsItsEnergyAndIsThreadIndependentAndResumes) {
   auto j = gradedImpact(0.002);

@@ -13,6 +13,7 @@
 
 #include "run/simulation.hpp"
 #include "sph/block_integrator.hpp"
+#include "run_test_support.hpp"
 #include "test_support.hpp"
 
 using namespace crater;
@@ -108,18 +109,7 @@ TEST(IndividualSteps, UnstruckTargetStaysQuiet) {
   for (const char* g : {"3d", "rz"}) {
     auto j = individual(testutil::smallImpactScene());
     j["geometry"] = g;
-    j["projectile"] = nullptr;
-    j["run"]["end_time"] = 0.05;
-    Simulation sim(parseScene(j));
-    sim.prepareTarget();
-    sim.strike();
-    sim.resetWatch();
-    sim.runUntil(0.05, false);
-    const auto& w = sim.watch();
-    std::printf("[%s] unstruck target, individual steps, 50 ms: max speed %.3g m/s, max acceleration %.3g m/s^2, "
-                "%ld cycles\n", g, w.max_speed_target, w.max_accel_target, sim.steps());
-    EXPECT_LT(w.max_speed_target, 0.01);
-    EXPECT_LT(w.max_accel_target, 0.1 * 9.8);
+    testutil::expectQuiet(j, std::string(g) + ", individual steps");
   }
 }
 

@@ -5,27 +5,12 @@
 
 #include "run/simulation.hpp"
 #include "scene/setup.hpp"
+#include "run_test_support.hpp"
 #include "test_support.hpp"
 
 using namespace crater;
 
-namespace {
-void expectQuiet(nlohmann::json j, const char* label) {
-  j["projectile"] = nullptr;
-  j["run"]["end_time"] = 0.05;
-  Simulation sim(parseScene(j));
-  sim.prepareTarget();
-  sim.strike();
-  sim.resetWatch();
-  sim.runUntil(0.05, false);
-  const auto& w = sim.watch();
-  std::printf("[%s] unstruck target over 50 ms: max speed %.3g m/s, max acceleration %.3g m/s^2 (%.3g g), %ld steps, "
-              "settle %.3g s\n", label, w.max_speed_target, w.max_accel_target, w.max_accel_target / 9.8, sim.steps(),
-              sim.settleTime());
-  EXPECT_LT(w.max_speed_target, 0.01);       // aim: under 1 cm/s
-  EXPECT_LT(w.max_accel_target, 0.1 * 9.8);  // aim: under 0.1 g
-}
-}  // namespace
+using testutil::expectQuiet;
 
 TEST(QuietTarget, ThreeDLithostaticTargetStaysQuiet) { expectQuiet(testutil::smallImpactScene(), "3d"); }
 

@@ -54,6 +54,18 @@ inline Particles polycarbonateStrikingSand(const Material& sand) {
   return P;
 }
 
+/// Total momentum, and the sum of |m v| (the scale of its round-off).
+inline Vec3 momentum(const Particles& P, double* scale = nullptr) {
+  Vec3 m = Vec3::Zero();
+  double s = 0.0;
+  for (size_t i = 0; i < P.size(); ++i) {
+    m += P.mass[i] * P.v[i];
+    s += P.mass[i] * P.v[i].norm();
+  }
+  if (scale) *scale = s;
+  return m;
+}
+
 inline SolverConfig plainConfig(double h, double gravity = 0.0) {
   SolverConfig c;
   c.h = h;

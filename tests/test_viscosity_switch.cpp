@@ -107,21 +107,15 @@ TEST(ViscositySwitch, MomentumToRoundOffInAFreeCollisionWithTheSwitchOn) {
   for (size_t i = 0; i < P.size(); ++i) P.visc_factor[i] = 0.1 + 0.9 * double(i % 7) / 6.0;  // unequal pairs
   RateEvaluator ev(switchConfig(), {sand, testutil::polycarbonate()});
   Integrator integ;
-  Vec3 p0 = Vec3::Zero();
   double scale = 0.0;
-  for (size_t i = 0; i < P.size(); ++i) {
-    p0 += P.mass[i] * P.v[i];
-    scale += P.mass[i] * P.v[i].norm();
-  }
+  const Vec3 p0 = testutil::momentum(P, &scale);
   double f_max = 0.0;
   for (int s = 0; s < 300; ++s) {
     integ.step(P, ev, 1.0);
     for (size_t i = 0; i < P.size(); ++i)
       if (P.body[i] == kTarget) f_max = std::max(f_max, P.visc_factor[i]);
   }
-  Vec3 p1 = Vec3::Zero();
-  for (size_t i = 0; i < P.size(); ++i) p1 += P.mass[i] * P.v[i];
-  EXPECT_LT((p1 - p0).norm(), 1e-13 * scale);
+  EXPECT_LT((testutil::momentum(P) - p0).norm(), 1e-13 * scale);
   EXPECT_GT(f_max, 0.9) << "the shock raised the sand's factor";
 }
 

@@ -54,22 +54,8 @@ double RateEvaluator::searchReach(double h_i) const {
   return (cfg_.support * (1.0 + GaussianKernel::kTieTolerance) + kSkin) * 0.5 * (h_i + h_max_);
 }
 
-void RateEvaluator::rebuild(const Particles& P) {
-  ++rebuilds_;
+std::vector<Vec3> RateEvaluator::makeGhosts(const Particles& P, double reach) {
   const size_t n = P.size();
-  // Each particle's skin in its own h; a pair is a candidate within (support + skin) h_ab, and
-  // stays valid while each has moved less than half its own skin (their sum is kSkin h_ab).
-  hmove_.resize(n);
-  moved_lim2_.resize(n);
-  h_max_ = cfg_.h;
-  for (size_t i = 0; i < n; ++i) {
-    hmove_[i] = smoothingLength(P, i);
-    moved_lim2_[i] = std::pow(0.5 * kSkin * hmove_[i], 2);
-    h_max_ = std::max(h_max_, hmove_[i]);
-  }
-  // The ghosts and the grid's cells at the widest pair's reach (the uniform one: h_max = h).
-  const double reach = cfg_.variable_h ? searchReach(h_max_) : kernel_.radius() + kSkin * cfg_.h;
-  x_ref_ = P.x;
   // Ghosts of the particles within reach of a boundary. Rules apply in order to real
   // particles and to the ghosts of earlier rules, so two planes also give the corner images.
   // Mirror planes sit at 0 (r-z axis, 3d symmetry planes).
@@ -106,6 +92,26 @@ void RateEvaluator::rebuild(const Particles& P) {
       }
     }
   }
+  return pos;
+}
+
+void RateEvaluator::rebuild(const Particles& P) {
+  ++rebuilds_;
+  const size_t n = P.size();
+  // Each particle's skin in its own h; a pair is a candidate within (support + skin) h_ab, and
+  // stays valid while each has moved less than half its own skin (their sum is kSkin h_ab).
+  hmove_.resize(n);
+  moved_lim2_.resize(n);
+  h_max_ = cfg_.h;
+  for (size_t i = 0; i < n; ++i) {
+    hmove_[i] = smoothingLength(P, i);
+    moved_lim2_[i] = std::pow(0.5 * kSkin * hmove_[i], 2);
+    h_max_ = std::max(h_max_, hmove_[i]);
+  }
+  // The ghosts and the grid's cells at the widest pair's reach (the uniform one: h_max = h).
+  const double reach = cfg_.variable_h ? searchReach(h_max_) : kernel_.radius() + kSkin * cfg_.h;
+  x_ref_ = P.x;
+  std::vector<Vec3> pos = makeGhosts(P, reach);
   // Variable h: cells at the finest pair's reach, each particle searching as wide as it needs.
   grid_.build(pos, kernel_.radius() + kSkin * cfg_.h, cfg_.geometry == Geometry::RZ);
   const size_t total = pos.size();

@@ -130,6 +130,9 @@ class RateEvaluator {
   long rebuilds_ = 0;
   bool needsRebuild(const Particles& P) const;
   void rebuild(const Particles& P);
+  /// ghosts_ for the particles within `reach` of a boundary; returns the real positions followed
+  /// by the ghosts' (rebuild).
+  std::vector<Vec3> makeGhosts(const Particles& P, double reach);
   /// Variable h: particle ki's (sorted slot) candidates from the cells around `cell` (rebuild).
   void addVariableCandidates(const Particles& P, size_t cell, uint32_t ki, const std::vector<Vec3>& pos,
                              std::vector<uint32_t>& L) const;
