@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sph/kernel.hpp"
+
 namespace crater {
 
 namespace {
@@ -10,7 +12,7 @@ namespace {
 /// The planar Shepard sum sum_j A_j W(r_ij, h_ij) of the infinite square lattice (h = spacing):
 /// below 1 by the kernel's truncation at support * h.
 double squareLatticeShepard(double support) {
-  const double rc = support * (1.0 + 0.005);
+  const double rc = support * (1.0 + GaussianKernel::kTieTolerance);
   double sum = 0.0;
   const int n = int(std::ceil(rc));
   for (int a = -n; a <= n; ++a)
@@ -39,7 +41,7 @@ struct ZOrder {
 /// The points from the junction outward whose kernel sees a whole neighbourhood: not within
 /// a kernel of the free surface or of `extent`. The square lattice inside is left as it is.
 std::vector<size_t> junctionAndShells(const std::vector<GradedPoint>& pts, const Scene& s, double extent) {
-  const double rc = s.support * 1.005, reach = rc * s.h_far;
+  const double rc = s.support * (1.0 + GaussianKernel::kTieTolerance), reach = rc * s.h_far;
   std::vector<size_t> out;
   for (size_t i = 0; i < pts.size(); ++i) {
     const double d = std::hypot(pts[i].r, pts[i].z);
@@ -76,7 +78,7 @@ void neighbourSpacing(std::vector<GradedPoint>& pts, const std::vector<size_t>& 
 /// Shepard sum sum_j A_j W(r_ij, h_ij) (the axis mirrored) to the square lattice's, by three
 /// Jacobi sweeps.
 void normaliseAreas(std::vector<GradedPoint>& pts, const std::vector<size_t>& fix, const ZOrder& zo, const Scene& s) {
-  const double target = squareLatticeShepard(s.support), rc = s.support * 1.005;
+  const double target = squareLatticeShepard(s.support), rc = s.support * (1.0 + GaussianKernel::kTieTolerance);
   for (int sweep = 0; sweep < 3; ++sweep) {
     std::vector<double> scale(fix.size());
     for (size_t q = 0; q < fix.size(); ++q) {
@@ -100,10 +102,11 @@ void normaliseAreas(std::vector<GradedPoint>& pts, const std::vector<size_t>& fi
 /// within a few spacings of the graded radius (not within a kernel of the free surface) move
 /// down the gradient of the kernel sum C = sum_j A_j W(r_ij, h_ij), by 0.1 h^2 grad C per sweep
 /// (at most 0.05 h), 40 sweeps; the square lattice inside and the shells beyond stay. Measured
-/// on the spherical P-wave of test_graded_target: the arrival beyond the grading +2.5% of the
-/// uniform lattice's without it, +1.2% with it; the reflection 4.3% and 4.1%.
+/// on the spherical P-wave of test_graded_target with an earlier wall: the arrival beyond the
+/// grading +2.5% of the uniform lattice's without it, +1.2% with it; the reflection 4.3% and
+/// 4.1% (with the shipped lattice: +2.5%, 4.5%; docs/validation.md).
 void relaxJunction(std::vector<GradedPoint>& pts, const Scene& s, double extent) {
-  const double rc = s.support * 1.005, h = s.h, Rg = s.graded_radius;
+  const double rc = s.support * (1.0 + GaussianKernel::kTieTolerance), h = s.h, Rg = s.graded_radius;
   std::vector<size_t> band;
   for (size_t i = 0; i < pts.size(); ++i) {
     const double d = std::hypot(pts[i].r, pts[i].z);

@@ -22,8 +22,8 @@ namespace crater {
 struct PairConstants {
   double h, h2, rc2, norm, inv_h2, alpha, beta, axis_r;
   /// Variable h (docs/model.md 1c): the pair's h_ab = (h_a + h_b) / 2 sets the kernel; its
-  /// cut-off is cut2 h_ab^2 and its normalisation norm1 / h_ab^dim.
-  double cut2 = 0.0, norm1 = 0.0;
+  /// cut-off is then rc2 h_ab^2 and its normalisation norm1 / h_ab^dim.
+  double norm1 = 0.0;
   int dim = 3;
 };
 
