@@ -1,6 +1,7 @@
 // Physics: a graded r-z target (resolution.graded_radius, docs/model.md 1c): the lattice, a
 // wave crossing the grading, momentum across it, a quiet unstruck target, the energy budget of a
-// quick impact, bit-identical states for 1 and 2 threads and on resume.
+// quick impact, bit-identical states for 1 and 2 threads and on resume; a projectile finer than the
+// sand (resolution.projectile_h).
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -9,6 +10,7 @@
 #include <map>
 
 #include "scene/graded_lattice.hpp"
+#include "scene/setup.hpp"
 #include "sph/integrator.hpp"
 #include "run_test_support.hpp"
 #include "test_support.hpp"
@@ -253,4 +255,38 @@ TEST(GradedTarget, AQuickImpactKeepsItsEnergyAndIsThreadIndependentAndResumes) {
   EXPECT_GT(h_max, 1.5 * h_min);
   EXPECT_LT(std::abs(two.energyError()), 0.02);
   testutil::expectResumeIsBitIdentical(s, 0.00113, 0.002, two, "craterlab_graded");
+}
+
+TEST(GradedTarget, AFinerProjectileTouchesTheSurfaceAndKeepsItsEnergyOnAnyThreadCount) {
+  // resolution.projectile_h = h / 2 on the uniform quick rz target: the projectile's rings at
+  // their own spacing and h (the variable-h path), its lowest layer h_p / 2 above the surface.
+  auto j = testutil::smallImpactScene(0.04, 0.0025, 0.002);
+  j["geometry"] = "rz";
+  j["run"]["settle_time"] = 0.0005;
+  j["resolution"]["projectile_h"] = 0.00125;
+  const Scene s = parseScene(j);
+  omp_set_num_threads(1);
+  const Simulation one = testutil::runScene(s, 0.002);
+  omp_set_num_threads(2);
+  const Simulation two = testutil::runScene(s, 0.002);
+  testutil::expectSameState(one.particles(), two.particles());
+  Scene coarse = s;
+  coarse.projectile_h = 0.0;
+  Particles Pc, Pf;
+  buildProjectile(coarse, coarse.projectileMaterial(), Pc);
+  buildProjectile(s, s.projectileMaterial(), Pf);
+  ASSERT_GT(Pc.size(), 0u);
+  EXPECT_EQ(Pf.size(), 4 * Pc.size());  // twice the rings across, twice the layers
+  double z_low = 1.0, mass_c = 0.0, mass_f = 0.0;
+  for (size_t i = 0; i < Pf.size(); ++i) {
+    EXPECT_EQ(Pf.h[i], 0.00125);
+    z_low = std::min(z_low, Pf.x[i].z());
+    mass_f += Pf.mass[i];
+  }
+  for (size_t i = 0; i < Pc.size(); ++i) mass_c += Pc.mass[i];
+  EXPECT_DOUBLE_EQ(z_low, 0.5 * 0.00125);
+  EXPECT_NEAR(mass_f, mass_c, 1e-12 * mass_c);  // the body's nominal mass either way
+  std::printf("finer projectile: %zu rings against %zu, energy error %.3g after 2 ms\n", Pf.size(), Pc.size(),
+              two.energyError());
+  EXPECT_LT(std::abs(two.energyError()), 0.02);
 }

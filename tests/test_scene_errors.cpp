@@ -87,6 +87,10 @@ TEST(SceneErrors, EachKindGivesOneLineNamingTheFieldAndNonZeroExit) {
        "resolution.h_far"},
       {"grading ratio above 1.5", replaced("\"support\": 2.0 }", "\"support\": 2.0, \"graded_radius\": 0.04, \"grading_ratio\": 2 }"),
        "resolution.grading_ratio"},
+      {"projectile coarser than the sand", replaced("\"support\": 2.0 }", "\"support\": 2.0, \"projectile_h\": 0.006 }"),
+       "resolution.projectile_h"},
+      {"finer projectile in 3d", replaced("\"support\": 2.0 }", "\"support\": 2.0, \"projectile_h\": 0.003 }"),
+       "resolution.projectile_h"},
       {"target too small for the predicted crater", replaced(", \"allow_small_target\": true", ""), "target.radius"},
       {"auto radius without gravity", [] { auto t = replaced("\"radius\": 0.06", "\"radius\": \"auto\"");
          return t.replace(t.find("\"gravity\": 9.8"), 14, "\"gravity\": 0.0"); }(), "target.radius"},

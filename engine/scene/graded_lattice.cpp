@@ -98,50 +98,6 @@ void normaliseAreas(std::vector<GradedPoint>& pts, const std::vector<size_t>& fi
   }
 }
 
-/// The junction's staircase is uneven: particle shifting (Lind et al. 2012) evens it. The rings
-/// within a few spacings of the graded radius (not within a kernel of the free surface) move
-/// down the gradient of the kernel sum C = sum_j A_j W(r_ij, h_ij), by 0.1 h^2 grad C per sweep
-/// (at most 0.05 h), 40 sweeps; the square lattice inside and the shells beyond stay. Measured
-/// on the spherical P-wave of test_graded_target with an earlier wall: the arrival beyond the
-/// grading +2.5% of the uniform lattice's without it, +1.2% with it; the reflection 4.3% and
-/// 4.1% (with the shipped lattice: +2.5%, 4.5%; docs/validation.md).
-void relaxJunction(std::vector<GradedPoint>& pts, const Scene& s, double extent) {
-  const double rc = s.support * (1.0 + GaussianKernel::kTieTolerance), h = s.h, Rg = s.graded_radius;
-  std::vector<size_t> band;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    const double d = std::hypot(pts[i].r, pts[i].z);
-    if (d > Rg - 1.5 * h && d < std::min(Rg + 5.0 * h, extent - rc * s.h_far) && -pts[i].z > rc * 2.0 * h)
-      band.push_back(i);
-  }
-  for (int sweep = 0; sweep < 40; ++sweep) {
-    const ZOrder zo(pts);
-    std::vector<std::pair<double, double>> shift(band.size());
-    for (size_t q = 0; q < band.size(); ++q) {
-      const GradedPoint& a = pts[band[q]];
-      double gr = 0.0, gz = 0.0;
-      zo.around(a.z, rc * s.h_far, [&](size_t j) {
-        const GradedPoint& b = pts[j];
-        const double hab = 0.5 * (a.spacing + b.spacing), dz = a.z - b.z;
-        for (double br : {b.r, -b.r}) {
-          const double dr = a.r - br, r2 = dr * dr + dz * dz;
-          if (r2 <= 0.0 || r2 >= rc * rc * hab * hab) continue;
-          const double F = -2.0 / (hab * hab) * b.area * std::exp(-r2 / (hab * hab)) / (M_PI * hab * hab);
-          gr += F * dr;
-          gz += F * dz;
-        }
-      });
-      double dr = -0.1 * a.spacing * a.spacing * gr, dz = -0.1 * a.spacing * a.spacing * gz;
-      const double len = std::hypot(dr, dz), cap = 0.05 * a.spacing;
-      if (len > cap) { dr *= cap / len; dz *= cap / len; }
-      shift[q] = {dr, dz};
-    }
-    for (size_t q = 0; q < band.size(); ++q) {
-      pts[band[q]].r = std::abs(pts[band[q]].r + shift[q].first);
-      pts[band[q]].z = std::min(pts[band[q]].z + shift[q].second, -0.5 * h);
-    }
-  }
-}
-
 }  // namespace
 
 std::vector<GradedPoint> gradedPoints(const Scene& s, double extent, double wall) {

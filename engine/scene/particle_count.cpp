@@ -79,13 +79,14 @@ void countProjectile(const Scene& s, ParticleCount& c) {
   const ProjectileSpec& p = s.projectile;
   if (!p.present) return;
   const bool rz = s.geometry == Geometry::RZ;
-  const LatticeAxis ax = latticeAxis(p.radius, s.h, rz || s.symmetry_x);
-  const LatticeAxis ay = rz ? LatticeAxis{0, 0, 0.0} : latticeAxis(p.radius, s.h, s.symmetry_y);
-  const long layers = projectileLayers(p, s.h);
+  const double h = s.projectileSpacing();
+  const LatticeAxis ax = latticeAxis(p.radius, h, rz || s.symmetry_x);
+  const LatticeAxis ay = rz ? LatticeAxis{0, 0, 0.0} : latticeAxis(p.radius, h, s.symmetry_y);
+  const long layers = projectileLayers(p, h);
   for (long k = 0; k < layers; ++k)
     for (long j = ay.first; j <= ay.last; ++j) {
       const double y = rz ? 0.0 : ay.at(j);
-      c.projectile += double(rowCount(ax, [&](double x) { return insideProjectile(p, x, y, k, s.h); }));
+      c.projectile += double(rowCount(ax, [&](double x) { return insideProjectile(p, x, y, k, h); }));
     }
   // A projectile narrower than the lattice is carried by the points nearest its axis (setup.cpp).
   if (c.projectile == 0) c.projectile = double(layers) * (rz || s.symmetry_x ? 1 : 2) * (rz || s.symmetry_y ? 1 : 2);

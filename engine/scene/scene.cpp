@@ -59,6 +59,7 @@ nlohmann::json Scene::resolved() const {
     j["resolution"]["h_far"] = h_far;
     j["resolution"]["grading_ratio"] = grading_ratio;
   }
+  if (projectileSpacing() != h) j["resolution"]["projectile_h"] = projectile_h;  // only where finer
   if (jitter > 0.0) {  // only where given: the ids of unjittered scenes stay
     j["resolution"]["jitter"] = jitter;
     j["resolution"]["seed"] = seed;

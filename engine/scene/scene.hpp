@@ -100,6 +100,13 @@ struct Scene {
   double h_far = 0.0;
   double grading_ratio = 1.1;
   bool graded() const { return graded_radius > 0.0; }
+  /// resolution.projectile_h: the projectile's lattice spacing and smoothing length, from h / 2
+  /// to h (docs/model.md 1c): its rings finer than the sand's, to measure what the projectile's
+  /// resolution does to the crater (docs/validation.md, convergence with h). 0: h.
+  double projectile_h = 0.0;
+  double projectileSpacing() const { return projectile_h > 0.0 ? projectile_h : h; }
+  /// Particles of more than one smoothing length: the solver's variable-h path.
+  bool variableH() const { return graded() || projectileSpacing() != h; }
   double gravity = 9.8;
   double alpha = 1.0, beta = 2.0;
   /// viscosity.scheme: "published" (alpha and beta everywhere, the paper's) or

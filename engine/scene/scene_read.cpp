@@ -182,6 +182,7 @@ Scene readScene(const nlohmann::json& j) {
     s.graded_radius = r.number("graded_radius", 0.0, 0.0, 100.0);
     s.h_far = r.number("h_far", 4.0 * s.h, s.h, 100.0 * s.h);  // used only with graded_radius
     s.grading_ratio = r.number("grading_ratio", 1.1, 1.0, 1.5);
+    s.projectile_h = r.number("projectile_h", s.h, 0.5 * s.h, s.h);
     if (s.graded() && !(s.grading_ratio > 1.0))
       throw SceneError("resolution.grading_ratio: must lie in (1, 1.5] for a graded target");
     r.finish();

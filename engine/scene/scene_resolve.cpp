@@ -98,6 +98,9 @@ void checkScene(const Scene& s) {
   if (s.graded() && s.target.shape != TargetShape::Hemisphere)
     throw SceneError("resolution.graded_radius: a graded target is a hemisphere (its shells are the container's); "
                      "give target.shape \"hemisphere\" or graded_radius 0");
+  if (s.projectileSpacing() != s.h && s.geometry != Geometry::RZ)
+    throw SceneError("resolution.projectile_h: a projectile finer than the sand is built in geometry \"rz\" only "
+                     "(give h, or leave it out, for 3d)");
   if (s.graded() && s.geometry != Geometry::RZ)
     throw SceneError("resolution.graded_radius: a graded target is built in geometry \"rz\" only (give 0 for 3d)");
   if (s.graded() && s.projectile.present && s.graded_radius < 2.0 * s.projectile.radius)

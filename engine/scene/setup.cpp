@@ -105,7 +105,7 @@ void buildTarget(const Scene& s, const Material& m, Particles& P) {
 size_t buildProjectile(const Scene& s, const Material& m, Particles& P) {
   const auto& pr = s.projectile;
   if (!pr.present) return 0;
-  const double h = s.h;
+  const double h = s.projectileSpacing();  // its lattice and smoothing length (docs/model.md 1c)
   const bool rz = s.geometry == Geometry::RZ;
   const double rho = m.referenceDensity();
   const double th = pr.angle_deg * M_PI / 180.0;
@@ -159,7 +159,7 @@ SolverConfig solverConfigFor(const Scene& s, const Material& target) {
   SolverConfig c;
   c.geometry = s.geometry;
   c.h = s.h;
-  c.variable_h = s.graded();
+  c.variable_h = s.variableH();
   c.support = s.support;
   c.gravity = s.gravity;
   c.alpha = s.alpha;
