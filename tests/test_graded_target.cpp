@@ -39,6 +39,16 @@ nlohmann::json gradedImpact(double end_time) {
   return j;
 }
 
+/// Scene s run to t on 1 and on 2 threads: the two final states bit for bit; the 2-thread run.
+Simulation runOnOneAndTwoThreads(const Scene& s, double t) {
+  omp_set_num_threads(1);
+  const Simulation one = testutil::runScene(s, t);
+  omp_set_num_threads(2);
+  Simulation two = testutil::runScene(s, t);
+  testutil::expectSameState(one.particles(), two.particles());
+  return two;
+}
+
 }  // namespace
 
 TEST(GradedTarget, TheLatticeIsUniformInsideAndGrowsByTheRatioOutside) {
@@ -240,11 +250,7 @@ TEST(GradedTarget, AQuickImpactKeepsItsEnergyAndIsThreadIndependentAndResumes) {
   j["run"]["settle_time"] = 0.0005;
   j["run"]["checkpoint_steps"] = 20;
   const Scene s = parseScene(j);
-  omp_set_num_threads(1);
-  const Simulation one = testutil::runScene(s, 0.002);
-  omp_set_num_threads(2);
-  const Simulation two = testutil::runScene(s, 0.002);
-  testutil::expectSameState(one.particles(), two.particles());
+  const Simulation two = runOnOneAndTwoThreads(s, 0.002);
   double h_min = 1.0, h_max = 0.0;
   const Particles& P = two.particles();
   for (size_t i = 0; i < P.size(); ++i)
@@ -265,11 +271,7 @@ TEST(GradedTarget, AFinerProjectileTouchesTheSurfaceAndKeepsItsEnergyOnAnyThread
   j["run"]["settle_time"] = 0.0005;
   j["resolution"]["projectile_h"] = 0.00125;
   const Scene s = parseScene(j);
-  omp_set_num_threads(1);
-  const Simulation one = testutil::runScene(s, 0.002);
-  omp_set_num_threads(2);
-  const Simulation two = testutil::runScene(s, 0.002);
-  testutil::expectSameState(one.particles(), two.particles());
+  const Simulation two = runOnOneAndTwoThreads(s, 0.002);
   Scene coarse = s;
   coarse.projectile_h = 0.0;
   Particles Pc, Pf;
