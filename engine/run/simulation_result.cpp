@@ -6,6 +6,7 @@
 
 #include "pi_scaling.hpp"
 #include "run/simulation.hpp"
+#include "scene/lattice.hpp"
 #include "scene/setup.hpp"
 #include "version.hpp"
 
@@ -103,10 +104,14 @@ RunResult Simulation::makeResult(const CraterMetrics& cm, const SurfaceProfile& 
   res.has_diagnostics = true;
   res.diagnostics = diag_.finish(cm);
   const TargetSpec& T = scene_.target;
-  if (!scene_.projectile.present && T.shape == TargetShape::Cylinder && T.walls == WallKind::Floor) {
-    // A column released on its floor; the floor's top is the fixed layer's upper face.
+  if (!scene_.projectile.present && T.shape == TargetShape::Cylinder && T.walls != WallKind::Shell) {
+    // A column released on its floor; the floor's top is the fixed layer's upper face, or the
+    // slip floor's plane.
+    TargetSpec W = T;
+    W.shell = wallThickness(scene_);
+    const double top = T.walls == WallKind::SlipFloor ? slipFloorZ(W, scene_.h) : -(T.depth - W.shell);
     res.has_collapse = true;
-    res.collapse = columnCollapse(initial_profile_, fin, -(T.depth - wallThickness(scene_)), energy_.records());
+    res.collapse = columnCollapse(initial_profile_, fin, top, energy_.records());
   }
   return res;
 }

@@ -38,20 +38,34 @@ Placement classify(const TargetSpec& T, double x, double y, double z) {
       break;
     }
     case TargetShape::Cylinder:
+      if (T.walls == WallKind::SlipFloor) {  // the floor's layer replaced by the plane (slipFloorZ)
+        p.inside = d <= T.depth - T.shell && rh <= T.radius;
+        break;
+      }
       // A floor wider than the cylinder: its fixed layer reaches floor_radius.
       p.inside = d <= T.depth && (rh <= T.radius || (rh <= T.floor_radius && d > T.depth - T.shell));
       p.fixed = d > T.depth - T.shell || (T.walls == WallKind::Shell && rh > T.radius - T.shell);
       break;
     case TargetShape::Box: {
       const double hx = 0.5 * T.size_x, hy = 0.5 * T.size_y;
-      p.inside = std::abs(x) <= hx && std::abs(y) <= hy && d <= T.depth;
+      const bool slip = T.walls == WallKind::SlipFloor;
+      p.inside = std::abs(x) <= hx && std::abs(y) <= hy && d <= (slip ? T.depth - T.shell : T.depth);
       const bool side = !T.periodic && T.walls == WallKind::Shell &&
                         (std::abs(x) > hx - T.shell || std::abs(y) > hy - T.shell);
-      p.fixed = d > T.depth - T.shell || side;
+      p.fixed = (!slip && d > T.depth - T.shell) || side;
       break;
     }
   }
   return p;
+}
+
+double slipFloorZ(const TargetSpec& T, double h) {
+  // The lowest lattice layer (k + 1/2) h at or above depth - shell (classify's test), and the
+  // face half a spacing below it: the mirror images of that layer then sit where the fixed
+  // floor's top layer would.
+  long k = long(std::floor((T.depth - T.shell) / h - 0.5)) + 1;
+  while (k >= 0 && (double(k) + 0.5) * h > T.depth - T.shell) --k;
+  return -(double(k) + 1.0) * h;
 }
 
 double targetReach(const TargetSpec& T) { return std::max(T.radius, T.floor_radius); }

@@ -28,6 +28,10 @@ struct Placement {
 /// `T.shell` is the wall thickness actually used (setup.hpp: wallThickness).
 Placement classify(const TargetSpec& T, double x, double y, double z);
 
+/// A slip floor's plane ("walls": "slip_floor"): z of the lattice face half a spacing below the
+/// target's lowest layer [m]. `T.shell` as in classify.
+double slipFloorZ(const TargetSpec& T, double h);
+
 /// The target's horizontal half-widths and depth.
 /// How far from the axis the target reaches: its radius, or a wider floor's (target.floor_radius).
 double targetReach(const TargetSpec& T);

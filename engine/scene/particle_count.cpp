@@ -116,7 +116,7 @@ void estimate(const Scene& s, ParticleCount& c) {
     cells += rz ? (F - R) * w / (h * h) : f * M_PI * (F * F - R * R) * w / (h * h * h);
   c.exact = false;
   c.target = cells;
-  c.wall = std::min(shell, cells);
+  c.wall = T.walls == WallKind::SlipFloor ? 0.0 : std::min(shell, cells);
   const ProjectileSpec& p = s.projectile;
   if (p.present)
     c.projectile = std::max(1.0, rz ? p.radius * (p.shape == "sphere" ? 2 * p.radius : p.height) / (h * h)

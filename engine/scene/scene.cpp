@@ -36,7 +36,9 @@ nlohmann::json Scene::resolved() const {
   j["symmetry"] = {{"x", symmetry_x}, {"y", symmetry_y}};
   if (!geometry_reason.empty()) j["geometry_auto"] = geometry_reason;  // what "auto" chose and why
   nlohmann::json t = {{"shape", shapeName(target.shape)}, {"shell", target.shell},
-                      {"walls", target.walls == WallKind::Floor ? "floor" : "shell"},
+                      {"walls", target.walls == WallKind::Floor       ? "floor"
+                                 : target.walls == WallKind::SlipFloor ? "slip_floor"
+                                                                       : "shell"},
                       {"material", target.material}, {"porosity", target.porosity}, {"poisson", target.poisson}};
   if (target.shape == TargetShape::Box) {
     t["size_x"] = target.size_x; t["size_y"] = target.size_y; t["depth"] = target.depth;
@@ -76,6 +78,7 @@ nlohmann::json Scene::resolved() const {
   j["numerics"] = {{"kernel_correction", kernel_correction && !correct_projectile ? nlohmann::json("target")
                                                                                  : nlohmann::json(kernel_correction)}};
   j["numerics"]["time_steps"] = individual_steps ? "individual" : "global";
+  if (tensionless_contact) j["numerics"]["contact"] = "tensionless";  // only where chosen: ids stay
   nlohmann::json r = {{"end_time", run.end_time}, {"cfl", run.cfl}, {"energy_interval", run.energy_interval},
                       {"snapshots", run.snapshots}, {"auto_end", run.auto_end},
                       {"allow_small_target", run.allow_small_target},

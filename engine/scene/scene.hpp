@@ -11,7 +11,9 @@
 namespace crater {
 
 enum class TargetShape { Hemisphere, Box, Cylinder };
-enum class WallKind { Shell, Floor };
+/// Shell: fixed particles on every side; Floor: fixed particles below only (a rough base);
+/// SlipFloor: no fixed particles, a frictionless mirror plane below (docs/model.md 5).
+enum class WallKind { Shell, Floor, SlipFloor };
 
 struct TargetSpec {
   TargetShape shape = TargetShape::Hemisphere;
@@ -125,6 +127,9 @@ struct Scene {
   /// numerics.time_steps: "individual" (the default: each particle its own power-of-two step,
   /// sph/block_integrator.hpp) or "global" (one step for all, the smallest stable one).
   bool individual_steps = true;
+  /// numerics.contact: "bonded" (the paper's: a pair across the projectile's face like any
+  /// other) or "tensionless" (such a pair exerts no stress force while it pulls, docs/model.md 1d).
+  bool tensionless_contact = false;
   RunSpec run;
   DiagnosticsSpec diagnostics;
   MaterialLibrary library = MaterialLibrary::builtin();

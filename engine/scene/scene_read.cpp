@@ -34,11 +34,14 @@ void readTarget(ObjectReader& root, Scene& s, bool& depth_given) {
     T.depth = depth_given ? t.number("depth", 0.0, 100.0, false, true) : T.radius;
   }
   T.shell = t.number("shell", 0.005, 0.0, 100.0);
-  T.walls = t.choice("walls", "shell", {"shell", "floor"}) == "floor" ? WallKind::Floor : WallKind::Shell;
+  const std::string walls = t.choice("walls", "shell", {"shell", "floor", "slip_floor"});
+  T.walls = walls == "floor" ? WallKind::Floor : walls == "slip_floor" ? WallKind::SlipFloor : WallKind::Shell;
+  if (T.walls == WallKind::SlipFloor && T.shape == TargetShape::Hemisphere)
+    throw SceneError("target.walls: \"slip_floor\" needs a flat base (\"shape\": \"cylinder\" or \"box\")");
   if (t.has("floor_radius")) {
     if (T.shape != TargetShape::Cylinder || T.walls != WallKind::Floor)
-      throw SceneError("target.floor_radius: only a cylinder on a floor (\"shape\": \"cylinder\", \"walls\": \"floor\") "
-                       "has one");
+      throw SceneError("target.floor_radius: only a cylinder on a fixed floor (\"shape\": \"cylinder\", \"walls\": "
+                       "\"floor\") has one; a slip floor has no edge");
     T.floor_radius = t.number("floor_radius", 0.0, 0.0, 100.0, false, true);
     if (!T.radius_auto && T.floor_radius < T.radius)
       throw SceneError("target.floor_radius: must be at least target.radius (" + std::to_string(T.radius) + " m)");
@@ -99,6 +102,7 @@ void readNumerics(ObjectReader& root, Scene& s) {
     s.correct_projectile_given = true;
   }
   s.individual_steps = n.choice("time_steps", "individual", {"global", "individual"}) == "individual";
+  s.tensionless_contact = n.choice("contact", "bonded", {"bonded", "tensionless"}) == "tensionless";
   n.finish();
 }
 

@@ -18,9 +18,10 @@ bool outsideContainer(const TargetSpec& T, const Vec3& x) {
     case TargetShape::Hemisphere:
       return side_walls ? std::hypot(rh, d) > T.radius : d > T.radius;
     case TargetShape::Cylinder:
+      if (T.walls == WallKind::SlipFloor) return false;  // the plane reflects (applyBoundaries)
       return d > T.depth || (side_walls && rh > T.radius);
     case TargetShape::Box:
-      return d > T.depth || (side_walls && !T.periodic &&
+      return (T.walls != WallKind::SlipFloor && d > T.depth) || (side_walls && !T.periodic &&
                              (std::abs(x.x()) > 0.5 * T.size_x || std::abs(x.y()) > 0.5 * T.size_y));
   }
   return false;
@@ -171,6 +172,7 @@ SolverConfig solverConfigFor(const Scene& s, const Material& target) {
   c.kernel_correction = s.kernel_correction;
   c.correct_projectile = s.correct_projectile;
   c.neighbour_signal = s.individual_steps;
+  c.tensionless_contact = s.tensionless_contact;
   // Floor: the bulk sound speed at the lithostatic pressure one smoothing length deep (docs/model.md 3).
   const double rho0 = target.granular.rho0();
   const double pf = std::max(rho0 * s.gravity * s.h, 1.0);
@@ -178,6 +180,14 @@ SolverConfig solverConfigFor(const Scene& s, const Material& target) {
   if (s.geometry == Geometry::RZ) c.ghosts.push_back({GhostRule::Mirror, 0, 0.0, 0.0});
   if (s.symmetry_x) c.ghosts.push_back({GhostRule::Mirror, 0, 0.0, 0.0});
   if (s.symmetry_y) c.ghosts.push_back({GhostRule::Mirror, 1, 0.0, 0.0});
+  if (s.target.walls == WallKind::SlipFloor) {
+    // A frictionless floor (docs/model.md 5): the mirror images of the particles near it, last,
+    // so that the images of the axis or symmetry ghosts are made as well.
+    TargetSpec T = s.target;
+    T.shell = wallThickness(s);
+    const double z = slipFloorZ(T, s.h);
+    c.ghosts.push_back({GhostRule::Mirror, 2, z, 0.0});
+  }
   if (s.target.periodic) {
     // latticeAxis puts n = floor(half/h + 1/2) points per side: the periodic width is 2 n h.
     const double hx = 0.5 * s.target.size_x, hy = 0.5 * s.target.size_y;

@@ -36,8 +36,10 @@ NeighbourData RateEvaluator::ghostData(const Ghost& g) const {
   NeighbourData m = data_[g.src];
   if (g.flip_x) { m.x = -m.x; m.vx = -m.vx; m.T[3] = -m.T[3]; m.T[4] = -m.T[4]; }
   if (g.flip_y) { m.y = -m.y; m.vy = -m.vy; m.T[3] = -m.T[3]; m.T[5] = -m.T[5]; }
+  if (g.flip_z) { m.z = -m.z; m.vz = -m.vz; m.T[4] = -m.T[4]; m.T[5] = -m.T[5]; }
   m.x += g.shift_x;
   m.y += g.shift_y;
+  m.z += g.shift_z;
   return m;
 }
 
@@ -58,21 +60,22 @@ std::vector<Vec3> RateEvaluator::makeGhosts(const Particles& P, double reach) {
   const size_t n = P.size();
   // Ghosts of the particles within reach of a boundary. Rules apply in order to real
   // particles and to the ghosts of earlier rules, so two planes also give the corner images.
-  // Mirror planes sit at 0 (r-z axis, 3d symmetry planes).
+  // Mirror planes sit at 0 (r-z axis, 3d symmetry planes) or, in z, at a slip floor's face.
   ghosts_.clear();
   std::vector<Vec3> pos(P.x.begin(), P.x.end());
   for (const GhostRule& g : cfg_.ghosts) {
     const size_t n_now = pos.size();
     for (size_t k = 0; k < n_now; ++k) {
       const double q = pos[k][g.axis];
-      Ghost base = k < n ? Ghost{uint32_t(k), false, false, 0.0, 0.0} : ghosts_[k - n];
+      Ghost base = k < n ? Ghost{uint32_t(k), false, false, false, 0.0, 0.0, 0.0} : ghosts_[k - n];
       if (g.kind == GhostRule::Mirror || g.kind == GhostRule::MirrorUpper) {
         const double plane = g.kind == GhostRule::Mirror ? g.lo : g.hi;
         if (std::abs(q - plane) >= reach) continue;
         // Image 2 plane - x: the flip is applied before the shift (ghostData).
         Ghost m = base;
         if (g.axis == 0) { m.flip_x = !m.flip_x; m.shift_x = 2.0 * plane - m.shift_x; }
-        else { m.flip_y = !m.flip_y; m.shift_y = 2.0 * plane - m.shift_y; }
+        else if (g.axis == 1) { m.flip_y = !m.flip_y; m.shift_y = 2.0 * plane - m.shift_y; }
+        else { m.flip_z = !m.flip_z; m.shift_z = 2.0 * plane - m.shift_z; }
         Vec3 p = pos[k];
         p[g.axis] = 2.0 * plane - p[g.axis];
         ghosts_.push_back(m);

@@ -196,7 +196,7 @@ inline void addMomentum3d(const PairGeometry& g, Lanes mj, const Lanes t[6], Lan
 /// held the projectile back, and the rz crater at h = r_p was 32% smaller than the 3d quarter's
 /// (docs/validation.md). rj, wj = r_j / r_i: the neighbour's regularised radius and weight;
 /// pr_i, pr_j: p / rho^2 of the particle and the neighbour; vxi, vxj: the radial velocities.
-inline void addMomentumRZ(const PairGeometry& g, Lanes mj, const Lanes t[6], double pr_i, Lanes pr_j, Lanes Pi,
+inline void addMomentumRZ(const PairGeometry& g, Lanes mj, const Lanes t[6], Lanes pr_i, Lanes pr_j, Lanes Pi,
                           Lanes vg, double inv_ri, double ri, Lanes rj, Lanes wj, double vxi, Lanes vxj, LaneSums& s) {
   const Lanes mr = mj * rj, Pz = 0.5 * Pi * (inv_ri + 1.0 / rj);
   s.gr += mr * g.gx;  // sum_j m_j r_j d_r W: the discrete grad(eta) of the hoop balance
@@ -219,7 +219,7 @@ inline void addMomentumRZ(const PairGeometry& g, Lanes mj, const Lanes t[6], dou
 /// radius of a in rz), added to the sums: continuity and the velocity gradient, momentum and
 /// energy, Monaghan viscosity. RZ is the geometry, a compile-time policy: in 3d the ring
 /// weights are 1 and drop out exactly.
-template <bool RZ, bool VarH = false>
+template <bool RZ, bool VarH = false, bool Tensionless = false>
 inline void addPairs(const NeighbourData& a, const NeighbourSet& nb, size_t q0, const PairConstants& k,
                      double inv_ri, double ri, LaneSums& s) {
   const NeighbourData* const* b = nb.at(q0);
@@ -250,14 +250,28 @@ inline void addPairs(const NeighbourData& a, const NeighbourSet& nb, size_t q0, 
   // grew by e every ~20 h / V_p whatever the time step (measured on the P-wave column).
   const Lanes rj = RZ ? maxLanes(absLanes(bx), broadcast(k.axis_r)) : broadcast(1.0);  // regularised |r_j|
   const Lanes wj = rj * inv_ri;
-  addGradients(g, RZ ? bV * wj : bV, RZ ? bm * wj : bm, s);
-  const Lanes Pi = viscosity(k, g, hab, hab2, a.c, field(b, &NeighbourData::c), a.rho, field(b, &NeighbourData::rho), a.vf,
-                             field(b, &NeighbourData::vf), s);
   Lanes t[6];
   for (int c = 0; c < 6; ++c) t[c] = a.T[c] + stressField(b, c);
-  const Lanes pr_j = field(b, &NeighbourData::pr);
-  if constexpr (RZ) addMomentumRZ(g, bm, t, a.pr, pr_j, Pi, vg, inv_ri, ri, rj, wj, a.vx, bvx, s);
-  else addMomentum3d(g, bm, t, a.pr + pr_j, Pi, vg, s);
+  Lanes pr_i = broadcast(a.pr), pr_j = field(b, &NeighbourData::pr), mS = RZ ? bm * wj : bm;
+  if constexpr (Tensionless) {
+    // docs/model.md 1d: a pair across the projectile's face whose summed stress is tensile along
+    // the pair line (e.(T_i + T_j).e > 0: the pair force would pull the two together) is an
+    // open contact: no stress force, and none of its work (the pressure part of du and the
+    // deviatoric B sum). The test is symmetric in i and j, so the pair stays equal and opposite.
+    const Lanes zero = {};
+    const Lanes pull = t[0] * g.dx * g.dx + t[1] * g.dy * g.dy + t[2] * g.dz * g.dz +
+                       2.0 * (t[3] * g.dx * g.dy + t[4] * g.dx * g.dz + t[5] * g.dy * g.dz);
+    const auto open = (field(b, &NeighbourData::body) != a.body) & (pull > 0.0);
+    for (Lanes& tc : t) tc = open ? zero : tc;
+    pr_i = open ? zero : pr_i;
+    pr_j = open ? zero : pr_j;
+    mS = open ? zero : mS;
+  }
+  addGradients(g, RZ ? bV * wj : bV, mS, s);
+  const Lanes Pi = viscosity(k, g, hab, hab2, a.c, field(b, &NeighbourData::c), a.rho, field(b, &NeighbourData::rho), a.vf,
+                             field(b, &NeighbourData::vf), s);
+  if constexpr (RZ) addMomentumRZ(g, bm, t, pr_i, pr_j, Pi, vg, inv_ri, ri, rj, wj, a.vx, bvx, s);
+  else addMomentum3d(g, bm, t, pr_i + pr_j, Pi, vg, s);
 }
 
 }  // namespace crater

@@ -59,6 +59,7 @@ void RateEvaluator::packParticle(const Particles& P, size_t i) {
   d.cs = eos_.c_signal[i];
   d.vf = cfg_.viscosity_switch ? P.visc_factor[i] : 1.0;
   d.h = smoothingLength(P, i);
+  d.body = double(P.body[i]);
   const double ir2 = 1.0 / (d.rho * d.rho);
   d.pr = eos_.p[i] * ir2;
   const Mat3& S = P.S[i];
@@ -131,16 +132,24 @@ void RateEvaluator::evaluate(const Particles& P, Rates& out, const std::vector<u
 
 void RateEvaluator::runPairLoop(const Particles& P, Rates& out, const std::vector<uint32_t>* active) {
   const bool rz = cfg_.geometry == Geometry::RZ;
-  if (cfg_.variable_h) {
-    if (rz) pairLoop<true, true>(P, out, active);
-    else pairLoop<false, true>(P, out, active);
+  if (cfg_.tensionless_contact) {
+    if (cfg_.variable_h) {
+      if (rz) pairLoop<true, true, true>(P, out, active);
+      else pairLoop<false, true, true>(P, out, active);
+    } else {
+      if (rz) pairLoop<true, false, true>(P, out, active);
+      else pairLoop<false, false, true>(P, out, active);
+    }
+  } else if (cfg_.variable_h) {
+    if (rz) pairLoop<true, true, false>(P, out, active);
+    else pairLoop<false, true, false>(P, out, active);
   } else {
-    if (rz) pairLoop<true, false>(P, out, active);
-    else pairLoop<false, false>(P, out, active);
+    if (rz) pairLoop<true, false, false>(P, out, active);
+    else pairLoop<false, false, false>(P, out, active);
   }
 }
 
-template <bool RZ, bool VarH>
+template <bool RZ, bool VarH, bool Tensionless>
 void RateEvaluator::pairLoop(const Particles& P, Rates& out, const std::vector<uint32_t>* active) {
   PairConstants k{cfg_.h, cfg_.h * cfg_.h, kernel_.radius2(), kernel_.norm(), kernel_.invH2(),
                   cfg_.alpha, cfg_.beta, cfg_.axisRadius()};
@@ -163,7 +172,7 @@ void RateEvaluator::pairLoop(const Particles& P, Rates& out, const std::vector<u
     const double inv_ri = RZ ? 1.0 / std::max(a.x, k.axis_r) : 1.0;
     const double ri = 1.0 / inv_ri;  // r-z: the regularised radius of i (as the weights see it)
     LaneSums lanes;
-    for (size_t q0 = 0; q0 < nb.padded(); q0 += kLanes) addPairs<RZ, VarH>(a, nb, q0, k, inv_ri, ri, lanes);
+    for (size_t q0 = 0; q0 < nb.padded(); q0 += kLanes) addPairs<RZ, VarH, Tensionless>(a, nb, q0, k, inv_ri, ri, lanes);
     const PairSums s = lanes.total(int(nb.size()));
     neighbours_[i] = s.count;
     out.dt[i] = finishParticle<RZ>(P, i, a, s, out);

@@ -25,6 +25,7 @@ struct NeighbourData {
   double vf;     ///< viscosity factor alpha_i / alpha (1 with the published scheme)
   double h;      ///< smoothing length (SolverConfig::h unless variable_h)
   double T[6];   ///< sigma / rho^2: xx, yy, zz, xy, xz, yz
+  double body;   ///< Body, as a number (the tensionless contact's test of a pair across bodies)
 };
 
 struct PairSums;
@@ -110,8 +111,8 @@ class RateEvaluator {
   /// A ghost: the image of a real particle through mirror planes and periodic shifts.
   struct Ghost {
     uint32_t src;
-    bool flip_x, flip_y;
-    double shift_x, shift_y;
+    bool flip_x, flip_y, flip_z;
+    double shift_x, shift_y, shift_z;
   };
   CellGrid grid_;
   EosState eos_;
@@ -152,7 +153,7 @@ class RateEvaluator {
                 const std::vector<double>* pressure);
   /// The gather loop over the neighbours of every real particle, or of the listed ones (RZ: the
   /// geometry).
-  template <bool RZ, bool VarH>
+  template <bool RZ, bool VarH, bool Tensionless>
   void pairLoop(const Particles& P, Rates& out, const std::vector<uint32_t>* active);
   /// pairLoop for this geometry and smoothing-length policy.
   void runPairLoop(const Particles& P, Rates& out, const std::vector<uint32_t>* active);

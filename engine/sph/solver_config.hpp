@@ -12,7 +12,7 @@ struct GhostRule {
   /// Mirror: a plane at lo bounding the domain from below (x >= lo); MirrorUpper: a plane at hi
   /// bounding it from above (x <= hi), e.g. a slip wall; Periodic: the interval [lo, hi).
   enum Kind { Mirror, Periodic, MirrorUpper } kind = Mirror;
-  int axis = 0;            ///< 0: x, 1: y
+  int axis = 0;            ///< 0: x, 1: y, 2: z (a slip floor; mirrors only)
   double lo = 0.0, hi = 0.0;
 };
 
@@ -29,6 +29,9 @@ struct SolverConfig {
   /// alpha_i = f_i alpha, beta_i = f_i beta, with Particles::visc_factor f_i evolving as
   /// df/dt = max(-div v, 0) (1 - f) - (f - f_min) decay c / h. false: the published scheme.
   bool viscosity_switch = false;
+  /// A pair of two bodies (projectile and sand) whose summed stress pulls them together along
+  /// the pair line exerts no stress force (docs/model.md 1d); false: every pair alike (the paper's).
+  bool tensionless_contact = false;
   double visc_factor_min = 0.1;     ///< f_min = alpha_min / alpha
   double switch_decay = 0.2;        ///< the decay constant (l of tau = h / (l c))
   double cfl = 0.5;
