@@ -95,17 +95,12 @@ TEST(GradedTarget, FreeCollisionAcrossTheGradingKeepsMomentumToRoundOff) {
   }
   SolverConfig cfg = testutil::plainConfig(0.002);
   cfg.variable_h = true;
-  RateEvaluator ev(cfg, {sand, testutil::polycarbonate()});
-  Integrator integ;
-  double scale = 0.0;
-  const Vec3 p0 = testutil::momentum(P, &scale);
-  for (int s = 0; s < 300; ++s) integ.step(P, ev, 1.0);
-  const Vec3 p1 = testutil::momentum(P);
+  const double drift = testutil::momentumDrift(P, cfg, {sand, testutil::polycarbonate()}, 300);
   double moved = 0.0;
   for (size_t i = 0; i < P.size(); ++i)
     if (P.body[i] == kTarget && P.x[i].z() < -4 * 0.002) moved = std::max(moved, P.v[i].norm());
   EXPECT_GT(moved, 1.0) << "the collision reached the coarse layers";
-  EXPECT_LT((p1 - p0).norm(), 1e-13 * scale);
+  EXPECT_LT(drift, 1e-13);
 }
 
 namespace {

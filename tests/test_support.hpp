@@ -26,6 +26,7 @@ inline nlohmann::json smallImpactScene(double radius = 0.06, double h = 0.005, d
 }  // namespace crater::testutil
 
 #include "sph/particles.hpp"
+#include "sph/integrator.hpp"
 #include "sph/rates.hpp"
 
 namespace crater::testutil {
@@ -64,6 +65,17 @@ inline Vec3 momentum(const Particles& P, double* scale = nullptr) {
   }
   if (scale) *scale = s;
   return m;
+}
+
+/// Runs P for `steps` global steps with cfg; returns the change of its total momentum over the
+/// sum of |m v| at the start (the round-off scale of a free collision's momentum).
+inline double momentumDrift(Particles& P, const SolverConfig& cfg, const std::vector<Material>& mats, int steps) {
+  RateEvaluator ev(cfg, mats);
+  Integrator integ;
+  double scale = 0.0;
+  const Vec3 p0 = momentum(P, &scale);
+  for (int s = 0; s < steps; ++s) integ.step(P, ev, 1.0);
+  return (momentum(P) - p0).norm() / scale;
 }
 
 inline SolverConfig plainConfig(double h, double gravity = 0.0) {

@@ -49,17 +49,12 @@ TEST(TensionlessContact, ACollisionKeepsMomentumToRoundOff) {
   Particles P = testutil::polycarbonateStrikingSand(sand);
   SolverConfig cfg = testutil::plainConfig(0.002);
   cfg.tensionless_contact = true;
-  RateEvaluator ev(cfg, {sand, testutil::polycarbonate()});
-  Integrator integ;
-  double scale = 0.0;
-  const Vec3 p0 = testutil::momentum(P, &scale);
-  for (int s = 0; s < 300; ++s) integ.step(P, ev, 1.0);
-  const Vec3 p1 = testutil::momentum(P);
+  const double drift = testutil::momentumDrift(P, cfg, {sand, testutil::polycarbonate()}, 300);
   double moved = 0.0;
   for (size_t i = 0; i < P.size(); ++i)
     if (P.body[i] == kTarget) moved = std::max(moved, P.v[i].norm());
   EXPECT_GT(moved, 1.0) << "the projectile struck the sand";
-  EXPECT_LT((p1 - p0).norm(), 1e-13 * scale);
+  EXPECT_LT(drift, 1e-13);
 }
 
 TEST(TensionlessContact, TheSceneFieldIsCanonicalOnlyWhereChosen) {
