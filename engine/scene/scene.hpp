@@ -130,6 +130,9 @@ struct Scene {
   /// numerics.contact: "bonded" (the paper's: a pair across the projectile's face like any
   /// other) or "tensionless" (such a pair exerts no stress force while it pulls, docs/model.md 1d).
   bool tensionless_contact = false;
+  /// numerics.continuity: "published" (d rho_i/dt = -rho_i sum_j (m_j/rho_j) (v_j - v_i) . grad W)
+  /// or "mass" (-sum_j m_j (v_j - v_i) . grad W, the rate of the summation density: docs/model.md 1e).
+  bool mass_continuity = false;
   RunSpec run;
   DiagnosticsSpec diagnostics;
   MaterialLibrary library = MaterialLibrary::builtin();

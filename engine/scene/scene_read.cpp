@@ -103,6 +103,7 @@ void readNumerics(ObjectReader& root, Scene& s) {
   }
   s.individual_steps = n.choice("time_steps", "individual", {"global", "individual"}) == "individual";
   s.tensionless_contact = n.choice("contact", "bonded", {"bonded", "tensionless"}) == "tensionless";
+  s.mass_continuity = n.choice("continuity", "published", {"published", "mass"}) == "mass";
   n.finish();
 }
 

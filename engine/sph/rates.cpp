@@ -203,7 +203,12 @@ double RateEvaluator::finishParticle(const Particles& P, size_t i, const Neighbo
   Ap << s.A[0][0], s.A[0][1], s.A[0][2], s.A[1][0], s.A[1][1], s.A[1][2], s.A[2][0], s.A[2][1], s.A[2][2];
   Ap(1, 1) += hoop;
   const double div = Ap.trace();
-  out.drho[i] = -rho * div;
+  // Continuity (docs/model.md 1): the paper's -rho_i sum_j V_j (v_j - v_i) . grad W, or with
+  // numerics.continuity = "mass" (1e) -sum_j m_j (v_j - v_i) . grad W = -tr B, the rate of the
+  // summation density: a neighbour whose own density has fallen does not count for more volume,
+  // so a loose ring cannot drive its neighbours' densities through zero. rz: the ring weights
+  // r_j / r_i are in B as in A, and the hoop rate -rho v_r / r stays.
+  out.drho[i] = cfg_.mass_continuity ? -(s.B[0][0] + s.B[1][1] + s.B[2][2]) - rho * hoop : -rho * div;
   const Mat3 gradv = strainRateGradient(P, i, Ap, s.M, hoop);
   const Mat3 eps = 0.5 * (gradv + gradv.transpose());
   const Mat3 Rot = 0.5 * (gradv - gradv.transpose());

@@ -32,6 +32,9 @@ struct SolverConfig {
   /// A pair of two bodies (projectile and sand) whose summed stress pulls them together along
   /// the pair line exerts no stress force (docs/model.md 1d); false: every pair alike (the paper's).
   bool tensionless_contact = false;
+  /// The density rate from the neighbours' masses, -sum_j m_j (v_j - v_i) . grad W (docs/model.md
+  /// 1e), instead of the paper's volumes times rho_i; false: the paper's.
+  bool mass_continuity = false;
   double visc_factor_min = 0.1;     ///< f_min = alpha_min / alpha
   double switch_decay = 0.2;        ///< the decay constant (l of tau = h / (l c))
   double cfl = 0.5;
