@@ -12,7 +12,6 @@
 #include "sph/kernel.hpp"
 #include "sph/rates.hpp"
 #include "test_support.hpp"
-#include "util/config_reader.hpp"
 
 using namespace crater;
 
@@ -100,17 +99,5 @@ TEST(MassContinuity, ANeighboursLowDensityDoesNotInflateTheRate) {
 }
 
 TEST(MassContinuity, TheSceneFieldIsCanonicalOnlyWhereChosen) {
-  auto j = testutil::smallImpactScene();
-  EXPECT_FALSE(parseScene(j).resolved()["numerics"].contains("continuity"));  // the paper's: ids stay
-  j["numerics"] = {{"continuity", "mass"}};
-  const Scene s = parseScene(j);
-  EXPECT_TRUE(s.mass_continuity);
-  EXPECT_EQ(s.resolved()["numerics"]["continuity"], "mass");
-  j["numerics"] = {{"continuity", "summation"}};
-  try {
-    parseScene(j);
-    ADD_FAILURE() << "numerics.continuity = summation accepted";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("numerics.continuity"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(testutil::expectNumericsChoice("continuity", "mass", "summation").mass_continuity);
 }

@@ -1,9 +1,12 @@
 #pragma once
 // Shared helpers for the tests: scenes from JSON text, small lattices.
+#include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include "materials/material_library.hpp"
 #include "scene/scene.hpp"
+#include "util/config_reader.hpp"
 
 namespace crater::testutil {
 
@@ -76,6 +79,25 @@ inline double momentumDrift(Particles& P, const SolverConfig& cfg, const std::ve
   const Vec3 p0 = momentum(P, &scale);
   for (int s = 0; s < steps; ++s) integ.step(P, ev, 1.0);
   return (momentum(P) - p0).norm() / scale;
+}
+
+/// A scene choice beyond the paper (numerics.KEY): absent from the resolved scene by default,
+/// so that the ids of the paper's scenes stay; written where chosen; an unknown value stops the
+/// scene naming the field. Returns the scene with `chosen`.
+inline Scene expectNumericsChoice(const std::string& key, const std::string& chosen, const std::string& unknown) {
+  auto j = smallImpactScene();
+  EXPECT_FALSE(parseScene(j).resolved()["numerics"].contains(key)) << "the paper's: ids stay";
+  j["numerics"] = {{key, chosen}};
+  const Scene s = parseScene(j);
+  EXPECT_EQ(s.resolved()["numerics"][key], chosen);
+  j["numerics"] = {{key, unknown}};
+  try {
+    parseScene(j);
+    ADD_FAILURE() << "numerics." << key << " = " << unknown << " accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("numerics." + key), std::string::npos) << e.what();
+  }
+  return s;
 }
 
 inline SolverConfig plainConfig(double h, double gravity = 0.0) {

@@ -7,7 +7,6 @@
 #include "scene/scene.hpp"
 #include "sph/integrator.hpp"
 #include "test_support.hpp"
-#include "util/config_reader.hpp"
 
 using namespace crater;
 
@@ -58,17 +57,5 @@ TEST(TensionlessContact, ACollisionKeepsMomentumToRoundOff) {
 }
 
 TEST(TensionlessContact, TheSceneFieldIsCanonicalOnlyWhereChosen) {
-  auto j = testutil::smallImpactScene();
-  EXPECT_FALSE(parseScene(j).resolved()["numerics"].contains("contact"));  // the paper's: ids stay
-  j["numerics"] = {{"contact", "tensionless"}};
-  const Scene s = parseScene(j);
-  EXPECT_TRUE(s.tensionless_contact);
-  EXPECT_EQ(s.resolved()["numerics"]["contact"], "tensionless");
-  j["numerics"] = {{"contact", "sticky"}};
-  try {
-    parseScene(j);
-    ADD_FAILURE() << "numerics.contact = sticky accepted";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("numerics.contact"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(testutil::expectNumericsChoice("contact", "tensionless", "sticky").tensionless_contact);
 }
