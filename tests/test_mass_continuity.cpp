@@ -18,9 +18,9 @@ using namespace crater;
 namespace {
 constexpr double kH = 0.002;
 
-/// Loose quartz (below rho_0: no pressure, no strength) on a jittered 6^3 lattice, each
-/// particle's density scaled by `spread` about rho_0 (masses those of the lattice cells), in a
-/// smooth velocity field.
+/// Loose quartz (0.9 rho_0: no pressure, no strength) on a jittered 6^3 lattice, each
+/// particle's density then scaled by up to 1 +- `spread` (masses those of the 0.9 rho_0 cells),
+/// in a smooth velocity field.
 Particles looseBlock(double spread) {
   const Material sand = testutil::quartz();
   Particles P;

@@ -206,7 +206,7 @@ double RateEvaluator::finishParticle(const Particles& P, size_t i, const Neighbo
   // Continuity (docs/model.md 1): the paper's -rho_i sum_j V_j (v_j - v_i) . grad W, or with
   // numerics.continuity = "mass" (1e) -sum_j m_j (v_j - v_i) . grad W = -tr B, the rate of the
   // summation density: a neighbour whose own density has fallen does not count for more volume,
-  // so a loose ring cannot drive its neighbours' densities through zero. rz: the ring weights
+  // so loose sand has no feedback that drives its densities through zero. rz: the ring weights
   // r_j / r_i are in B as in A, and the hoop rate -rho v_r / r stays.
   out.drho[i] = cfg_.mass_continuity ? -(s.B[0][0] + s.B[1][1] + s.B[2][2]) - rho * hoop : -rho * div;
   const Mat3 gradv = strainRateGradient(P, i, Ap, s.M, hoop);
