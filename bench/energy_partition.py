@@ -20,17 +20,7 @@ import sys
 
 import numpy as np
 
-
-def read_vtu(path):
-    text = open(path).read()
-    out = {}
-    for m in re.finditer(r'<DataArray type="Float64" Name="(\w+)"(?: NumberOfComponents="(\d)")? '
-                         r'format="ascii">\n(.*?)</DataArray>', text, re.S):
-        a = np.array(m.group(3).split(), float)
-        out[m.group(1)] = a.reshape(-1, int(m.group(2))) if m.group(2) else a
-    pts = re.search(r'<Points>.*?format="ascii">\n(.*?)</DataArray>', text, re.S)
-    out["x"] = np.array(pts.group(1).split(), float).reshape(-1, 3)
-    return out
+from vtu_snapshot import read_vtu
 
 
 # The grains of docs/model.md 3's table: density, shear modulus, Poisson ratio.

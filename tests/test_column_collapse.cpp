@@ -98,6 +98,17 @@ TEST(ColumnCollapse, AColumnSpreadsIntoAHeapThatComesToRest) {
   EXPECT_LT(c.kinetic_end_over_peak, ColumnCollapseResult::kRestFraction);
   EXPECT_EQ(r.run.escaped_particles, 0);
   EXPECT_LT(c.energy_error, 0.02);
+  // Its energy budget is given as shares of the potential energy released (there is no impact
+  // energy): at rest, that energy is heat in the sand and work taken up by the floor, and the
+  // shares close to within the energy error. (As fractions of 1 J they once read as 0.6%.)
+  const EnergyFractions& e = r.energy;
+  std::printf("of the released: viscous heat %.3f, deviatoric work %.3f, internal %.3f, floor %.3f, kinetic %.2e\n",
+              e.viscous_heat, e.deviatoric_work, e.internal, e.boundary_work, e.kinetic);
+  EXPECT_EQ(e.of, "released potential energy");
+  EXPECT_NEAR(e.kinetic + e.internal + e.boundary_work, 1.0, c.energy_error + 1e-9);
+  EXPECT_GT(e.viscous_heat, 0.0);
+  EXPECT_GT(e.deviatoric_work, 0.0);
+  EXPECT_LT(e.viscous_heat + e.deviatoric_work, 1.0);
   std::filesystem::remove_all(out);
 }
 

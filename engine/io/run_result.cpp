@@ -301,7 +301,8 @@ json RunResult::toJson() const {
   putTimeSteps(res["run"], run);
   res["energy"] = {{"kinetic_fraction", energy.kinetic}, {"internal_fraction", energy.internal},
                    {"viscous_heat_fraction", energy.viscous_heat}, {"deviatoric_work_fraction", energy.deviatoric_work},
-                   {"projectile_viscous_heat_fraction", energy.projectile_viscous_heat}};
+                   {"projectile_viscous_heat_fraction", energy.projectile_viscous_heat},
+                   {"boundary_work_fraction", energy.boundary_work}, {"of", energy.of}};
   if (scaling.known) res["scaling"] = scalingJson(scaling);
   if (has_diagnostics) res["diagnostics"] = diagnosticsJson(diagnostics);
   if (has_collapse) res["collapse"] = collapseJson(collapse);
@@ -323,6 +324,7 @@ RunResult RunResult::fromJson(const json& j) {
   get(en, "kinetic_fraction", r.energy.kinetic); get(en, "internal_fraction", r.energy.internal);
   get(en, "viscous_heat_fraction", r.energy.viscous_heat); get(en, "deviatoric_work_fraction", r.energy.deviatoric_work);
   get(en, "projectile_viscous_heat_fraction", r.energy.projectile_viscous_heat);
+  get(en, "boundary_work_fraction", r.energy.boundary_work); get(en, "of", r.energy.of);
   r.scaling = readScaling(sub(j, "scaling"));
   r.has_diagnostics = sub(j, "diagnostics").is_object();
   if (r.has_diagnostics) r.diagnostics = readDiagnostics(j["diagnostics"]);

@@ -55,10 +55,14 @@ struct RunInfo {
   std::vector<std::string> warnings;
 };
 
-/// Where the impact energy is at the end, as fractions of it.
+/// Where the energy is at the end, as fractions of the energy the run was given: the impact
+/// energy, or for a column released without projectile the potential energy it released
+/// (`of` names which; with neither, the fractions are missing).
 struct EnergyFractions {
   double kinetic = kMissing, internal = kMissing, viscous_heat = kMissing, deviatoric_work = kMissing;
   double projectile_viscous_heat = kMissing;  ///< the projectile's part of viscous_heat
+  double boundary_work = kMissing;            ///< taken up by the fixed wall or floor
+  std::string of;                             ///< "impact energy", "released potential energy" or ""
 };
 
 /// The pi groups of the run's crater (docs/model.md 7), computed where the material

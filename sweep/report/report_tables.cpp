@@ -14,7 +14,8 @@ const std::vector<ReportTableKind>& reportTables() {
        convergenceTable},
       {"porosity-poisson", "R_rim and d_c per material, porosity and Poisson ratio", porosityPoissonTable},
       {"collapse", "column collapse per point: aspect ratio H0/R0, runout (R_final - R0)/R0, H_final/R0, time to rest, "
-                   "energy error", collapseTable},
+                   "energy error, and the shares of the released potential energy the viscosity, the deviatoric "
+                   "stress and the floor took", collapseTable},
       {"ensemble", "each point's replicate members pooled: mean, sd, se and range of R_rim, d_c, apparent crater",
        ensembleTable},
       {"published", "the 8 published runs (docs/model.md 5) beside this study's runs of the same sand and speed "
@@ -76,15 +77,20 @@ Table runsTable(const std::vector<PointData>& pts, const std::string&) {
 Table collapseTable(const std::vector<PointData>& pts, const std::string&) {
   Table t;
   t.header = {"run", "geometry", "material", "H0_over_R0", "R0_cm", "runout", "H_final_over_R0", "at_rest",
-              "t_rest_s", "KE_end_over_peak", "energy_error", "particles", "wall_s"};
+              "t_rest_s", "KE_end_over_peak", "energy_error", "viscous_share", "deviatoric_share", "floor_share",
+              "particles", "wall_s"};
   for (const auto& p : pts) {
     const RunResult& r = p.result;
     if (!r.has_collapse) continue;  // not a column on a floor
     const ColumnCollapseResult& c = r.collapse;
+    // Where the released potential energy went (blank for results that gave fractions of 1 J).
+    const bool shares = r.energy.of == "released potential energy";
+    auto share = [&](double x) { return shares ? fmt(x, "%.3f") : std::string(); };
     t.rows.push_back({p.id.substr(0, 8), geometryOf(p), materialOf(p), fmt(c.aspect_ratio, "%.3f"),
                       fmt(100 * c.initial.radius, "%.3f"), fmt(c.runout, "%.3f"), fmt(c.final_height, "%.3f"),
                       c.at_rest ? "yes" : "no", c.at_rest ? fmt(c.rest_time_s, "%.3f") : "",
-                      fmt(c.kinetic_end_over_peak, "%.2e"), fmt(c.energy_error, "%.3g"),
+                      fmt(c.kinetic_end_over_peak, "%.2e"), fmt(c.energy_error, "%.3g"), share(r.energy.viscous_heat),
+                      share(r.energy.deviatoric_work), share(r.energy.boundary_work),
                       fmt(double(r.run.particles), "%.0f"), fmt(r.run.wall_s, "%.1f")});
   }
   return t;
