@@ -118,8 +118,10 @@ double speedOf(const PointData& p) {
 }
 
 std::string runLabel(const PointData& p) {
-  return materialOf(p) + " " + fmt(p.scene["projectile"]["speed"].get<double>()) + " m/s, " + geometryOf(p) +
-         ", h " + fmt(100 * p.scene["resolution"]["h"].get<double>()) + " cm";
+  // A released column has no projectile ("projectile": null): it is named by its sand alone.
+  const json& proj = p.scene.contains("projectile") ? p.scene["projectile"] : json();
+  const std::string what = proj.is_object() ? " " + fmt(proj.value("speed", NAN)) + " m/s" : " column";
+  return materialOf(p) + what + ", " + geometryOf(p) + ", h " + fmt(100 * p.scene["resolution"]["h"].get<double>()) + " cm";
 }
 
 std::string fmt(double v, const char* f) {

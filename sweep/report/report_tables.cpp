@@ -1,5 +1,7 @@
 #include "report/report_tables.hpp"
 
+#include <algorithm>
+
 #include "report/ensemble.hpp"
 #include "util/config_reader.hpp"
 
@@ -13,9 +15,9 @@ const std::vector<ReportTableKind>& reportTables() {
       {"convergence", "R_rim against the swept resolution or target radius, its change against the reference",
        convergenceTable},
       {"porosity-poisson", "R_rim and d_c per material, porosity and Poisson ratio", porosityPoissonTable},
-      {"collapse", "column collapse per point: aspect ratio H0/R0, runout (R_final - R0)/R0, H_final/R0, time to rest, "
-                   "energy error, and the shares of the released potential energy the viscosity, the deviatoric "
-                   "stress and the floor took", collapseTable},
+      {"collapse", "column collapse per point, replicates pooled: aspect ratio H0/R0, runout (R_final - R0)/R0 "
+                   "(mean, se), H_final/R0, time to rest, energy error, and the shares of the released potential "
+                   "energy the viscosity, the deviatoric stress and the floor took", collapseTable},
       {"ensemble", "each point's replicate members pooled: mean, sd, se and range of R_rim, d_c, apparent crater",
        ensembleTable},
       {"published", "the 8 published runs (docs/model.md 5) beside this study's runs of the same sand and speed "
@@ -75,23 +77,45 @@ Table runsTable(const std::vector<PointData>& pts, const std::string&) {
 }
 
 Table collapseTable(const std::vector<PointData>& pts, const std::string&) {
+  // One row per column, its replicate members (study "replicates", e.g. lattice jitter) pooled:
+  // the runout's mean and standard error, so that a change with h can be read against its
+  // scatter (one glass run at a = 1, h = 0.258 cm, varies by sd 0.05: docs/validation.md).
   Table t;
-  t.header = {"run", "geometry", "material", "H0_over_R0", "R0_cm", "runout", "H_final_over_R0", "at_rest",
-              "t_rest_s", "KE_end_over_peak", "energy_error", "viscous_share", "deviatoric_share", "floor_share",
-              "particles", "wall_s"};
-  for (const auto& p : pts) {
-    const RunResult& r = p.result;
-    if (!r.has_collapse) continue;  // not a column on a floor
-    const ColumnCollapseResult& c = r.collapse;
+  t.header = {"run", "geometry", "material", "members", "H0_over_R0", "R0_cm", "runout", "runout_se",
+              "H_final_over_R0", "at_rest", "t_rest_s", "KE_end_over_peak", "energy_error", "viscous_share",
+              "deviatoric_share", "floor_share", "particles", "wall_s"};
+  for (const auto& g : ensembleGroups(pts)) {
+    std::vector<const PointData*> m;
+    for (const PointData* p : g.members)
+      if (p->result.has_collapse) m.push_back(p);  // a column on a floor
+    if (m.empty()) continue;
+    auto over = [&](auto field) {
+      std::vector<double> v;
+      for (const PointData* p : m) v.push_back(field(p->result));
+      return spread(v);
+    };
+    const bool all_rest = std::all_of(m.begin(), m.end(), [](const PointData* p) { return p->result.collapse.at_rest; });
     // Where the released potential energy went (blank for results that gave fractions of 1 J).
-    const bool shares = r.energy.of == "released potential energy";
-    auto share = [&](double x) { return shares ? fmt(x, "%.3f") : std::string(); };
-    t.rows.push_back({p.id.substr(0, 8), geometryOf(p), materialOf(p), fmt(c.aspect_ratio, "%.3f"),
-                      fmt(100 * c.initial.radius, "%.3f"), fmt(c.runout, "%.3f"), fmt(c.final_height, "%.3f"),
-                      c.at_rest ? "yes" : "no", c.at_rest ? fmt(c.rest_time_s, "%.3f") : "",
-                      fmt(c.kinetic_end_over_peak, "%.2e"), fmt(c.energy_error, "%.3g"), share(r.energy.viscous_heat),
-                      share(r.energy.deviatoric_work), share(r.energy.boundary_work),
-                      fmt(double(r.run.particles), "%.0f"), fmt(r.run.wall_s, "%.1f")});
+    const bool shares = std::all_of(m.begin(), m.end(), [](const PointData* p) {
+      return p->result.energy.of == "released potential energy";
+    });
+    auto share = [&](double EnergyFractions::*f) {
+      return shares ? fmt(over([&](const RunResult& r) { return r.energy.*f; }).mean, "%.3f") : std::string();
+    };
+    const Spread runout = over([](const RunResult& r) { return r.collapse.runout; });
+    t.rows.push_back({m.front()->id.substr(0, 8), geometryOf(*m.front()), materialOf(*m.front()),
+                      std::to_string(m.size()), fmt(over([](const RunResult& r) { return r.collapse.aspect_ratio; }).mean, "%.3f"),
+                      fmt(100 * over([](const RunResult& r) { return r.collapse.initial.radius; }).mean, "%.3f"),
+                      fmt(runout.mean, "%.3f"), m.size() > 1 ? fmt(runout.se, "%.3f") : "",
+                      fmt(over([](const RunResult& r) { return r.collapse.final_height; }).mean, "%.3f"),
+                      all_rest ? "yes" : "no",
+                      all_rest ? fmt(over([](const RunResult& r) { return r.collapse.rest_time_s; }).mean, "%.3f") : "",
+                      fmt(over([](const RunResult& r) { return r.collapse.kinetic_end_over_peak; }).max, "%.2e"),
+                      fmt(over([](const RunResult& r) { return r.collapse.energy_error; }).max, "%.3g"),
+                      share(&EnergyFractions::viscous_heat), share(&EnergyFractions::deviatoric_work),
+                      share(&EnergyFractions::boundary_work),
+                      fmt(over([](const RunResult& r) { return double(r.run.particles); }).mean, "%.0f"),
+                      fmt(over([](const RunResult& r) { return r.run.wall_s; }).mean, "%.1f")});
   }
   return t;
 }
