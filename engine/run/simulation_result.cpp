@@ -12,6 +12,26 @@
 
 namespace crater {
 
+namespace {
+
+/// Where the energy is at the end (energy.csv's last row), as fractions of what the run was
+/// given: the impact energy, or a released column's potential energy released (as fractions of
+/// 1 J they would read as shares: 0.006 of it was 71% of a column's 8.5 mJ, docs/validation.md).
+EnergyFractions energyShares(const std::vector<EnergyBudget>& records, double impact, bool column) {
+  const EnergyBudget& last = records.back();
+  const double released = records.front().gravitational - last.gravitational;
+  const double given = impact > 0.0 ? impact : column && released > 0.0 ? released : kMissing;
+  return {last.kinetic / given,
+          last.internal / given,
+          last.viscous_heat / given,
+          last.deviatoric_work / given,
+          last.projectile_viscous_heat / given,
+          last.boundary_work / given,
+          impact > 0.0 ? "impact energy" : std::isfinite(given) ? "released potential energy" : ""};
+}
+
+}  // namespace
+
 ScalingResult Simulation::scalingOf(const RunResult& res) const {
   ScalingResult s;
   if (!scene_.projectile.present) return s;
@@ -93,17 +113,9 @@ RunResult Simulation::makeResult(const CraterMetrics& cm, const SurfaceProfile& 
   gethostname(host, sizeof host - 1);
   r.host = host;
   r.particle_steps_per_s = wall > settle_wall_ ? double(P_.size()) * steps_ / (wall - settle_wall_) : 0.0;
-  // Where the energy is at the end (energy.csv's last row), as fractions of what the run was
-  // given: the impact energy, or a released column's potential energy released (a fraction of
-  // 1 J would read as a share: 0.006 of it was 71% of a column's 8.5 mJ, docs/validation.md).
   const TargetSpec& T = scene_.target;
   const bool column = !scene_.projectile.present && T.shape == TargetShape::Cylinder && T.walls != WallKind::Shell;
-  const EnergyBudget& last = energy_.records().back();
-  const double released = energy_.records().front().gravitational - last.gravitational;
-  const double given = impact > 0.0 ? impact : column && released > 0.0 ? released : kMissing;
-  res.energy = {last.kinetic / given, last.internal / given, last.viscous_heat / given, last.deviatoric_work / given,
-                last.projectile_viscous_heat / given, last.boundary_work / given,
-                impact > 0.0 ? "impact energy" : std::isfinite(given) ? "released potential energy" : ""};
+  res.energy = energyShares(energy_.records(), impact, column);
   res.scaling = scalingOf(res);
   res.run.warnings = res.warnings();
   res.run.suspect = !res.run.warnings.empty();
