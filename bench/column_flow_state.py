@@ -42,8 +42,8 @@ for run in sys.argv[1:]:
         at_yield = (s["sqrtJ2"][flow][held] >= 0.98 * f * p[held]).mean() if held.any() else float("nan")
         shares.append(free.mean())
         kinetic.append(ke[free].sum() / ke.sum())
-        print(f"  t {s['t'] * 1e3:5.0f} ms  flowing {flow.sum():5d}  at p = 0 {free.mean():.2f} "
-              f"(kinetic {ke[free].sum() / ke.sum():.2f})  others at yield {at_yield:.2f}  "
+        print(f"  t {s['t'] * 1e3:5.0f} ms  flowing {flow.sum():5d}  at p = 0 {shares[-1]:.2f} "
+              f"(kinetic {kinetic[-1]:.2f})  others at yield {at_yield:.2f}  "
               f"rho / rho_0 - 1 median {np.median(s['density'][flow]) / rho0 - 1:+.1e}")
     if shares:
         print(f"  flowing sand at p = 0: {min(shares):.2f}-{max(shares):.2f} of it, "

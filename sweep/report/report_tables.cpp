@@ -106,7 +106,7 @@ Table collapseTable(const std::vector<PointData>& pts, const std::string&) {
     t.rows.push_back({m.front()->id.substr(0, 8), geometryOf(*m.front()), materialOf(*m.front()),
                       std::to_string(m.size()), fmt(over([](const RunResult& r) { return r.collapse.aspect_ratio; }).mean, "%.3f"),
                       fmt(100 * over([](const RunResult& r) { return r.collapse.initial.radius; }).mean, "%.3f"),
-                      fmt(runout.mean, "%.3f"), m.size() > 1 ? fmt(runout.se, "%.3f") : "",
+                      fmt(runout.mean, "%.3f"), fmt(runout.se, "%.3f"),  // no se (blank) for one member
                       fmt(over([](const RunResult& r) { return r.collapse.final_height; }).mean, "%.3f"),
                       all_rest ? "yes" : "no",
                       all_rest ? fmt(over([](const RunResult& r) { return r.collapse.rest_time_s; }).mean, "%.3f") : "",
