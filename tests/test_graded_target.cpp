@@ -105,7 +105,8 @@ TEST(GradedTarget, FreeCollisionAcrossTheGradingKeepsMomentumToRoundOff) {
 
 namespace {
 /// A ball of pre-compressed quartz (P0 = 1e5 Pa, no gravity, radius 8 cm) in r-z, uniform
-/// (h = 2 mm) or graded beyond 3.6 cm to 4 mm, its outer two spacings held. Settled with damping.
+/// (h = 2 mm) or graded beyond 3.6 cm to 4 mm, its outer two spacings held, at the density rho
+/// (0: the granular law's at P0). Settled with damping.
 constexpr double kBallGradedRadius = 0.036;
 constexpr double kBallPressure = 1e5;
 struct Ball {
@@ -113,9 +114,10 @@ struct Ball {
   SolverConfig cfg;
   std::vector<double> dist;  ///< each particle's distance from the centre at the start
 };
-Ball settledBall(bool graded) {
+Ball settledBall(bool graded, double rho = 0.0) {
   const Material sand = testutil::quartz();
-  const double h = 0.002, extent = 0.08, P0 = kBallPressure, rho = sand.granular.density(P0);
+  const double h = 0.002, extent = 0.08, P0 = kBallPressure;
+  if (rho == 0.0) rho = sand.granular.density(P0);
   const Scene s = gradedScene(h, graded ? kBallGradedRadius : extent, 0.004, 1.1);
   Ball b;
   for (const GradedPoint& g : gradedPoints(s, extent))
@@ -191,16 +193,28 @@ std::vector<std::vector<double>> waveField(const Ball& ball, const std::vector<d
 // grading is as coherent as the wave, the rings' own jitter of the truncated kernel is not.
 // Reflected: the mean of graded minus uniform over the fine zone's shells more than two
 // kernels inside the junction (the fine lattice is the same one), once the pulse has reached
-// the graded radius, against the incident shell mean there. Transmitted: the shell mean's peak
-// 1.5 cm beyond the grading, against the uniform ball's.
+// the graded radius, against the incident shell mean there. The same difference before the
+// pulse reaches the junction shows how far the two fine zones' states agree. Transmitted: the
+// shell mean's peak 1.5 cm beyond the grading, against the uniform ball's.
 TEST(GradedTarget, ASphericalPWaveCrossesTheGradingWithoutReflection) {
   const Material sand = testutil::quartz();
   const double vp = sand.granular.vp(kBallPressure);
   std::vector<double> at;
   for (int k = 1; k <= 200; ++k) at.push_back(k * 0.05 / vp / 200.0);
-  const Ball ub = settledBall(false), gb = settledBall(true);
+  const double Rg = kBallGradedRadius, fine = Rg - 0.008;  // two kernels inside the junction
+  // The graded ball settles 1.4e-5 less dense inside than it starts (the junction's pressure
+  // forces are not quite in balance): at 1e5 Pa that is 4% of the pressure and 0.7% of V_p, and
+  // the two pulses parted by 5% of their amplitude before either reached the junction. The
+  // uniform ball is therefore built at the graded one's settled density inside `fine`, so that
+  // the two differ by the junction alone.
+  const Ball gb = settledBall(true);
+  double fine_rho = 0.0;
+  int n_fine = 0;
+  for (size_t i = 0; i < gb.P.size(); ++i)
+    if (gb.dist[i] < fine) { fine_rho += gb.P.rho[i]; ++n_fine; }
+  fine_rho /= n_fine;
+  const Ball ub = settledBall(false, fine_rho);
   const auto u = waveField(ub, at), g = waveField(gb, at);
-  const double Rg = kBallGradedRadius;
   // Shell mean of field f at time k around radius d (width: within 1 mm).
   auto shellMean = [&](const Ball& b, const std::vector<std::vector<double>>& f, size_t k, double d) {
     double sum = 0.0;
@@ -209,13 +223,16 @@ TEST(GradedTarget, ASphericalPWaveCrossesTheGradingWithoutReflection) {
       if (std::abs(b.dist[i] - d) < 0.001) { sum += f[k][i]; ++n; }
     return n ? sum / n : 0.0;
   };
-  double incident = 0.0, reflected = 0.0;
+  double incident = 0.0, reflected = 0.0, apart_before = 0.0;
   const double t_cross = (Rg - 0.012) / vp;
   for (size_t k = 0; k < at.size(); ++k) {
     incident = std::max(incident, std::abs(shellMean(ub, u, k, Rg)));
-    if (at[k] < t_cross || at[k] > t_cross + 0.02 / vp) continue;
-    for (double d = 0.004; d < Rg - 0.008; d += 0.002)
-      reflected = std::max(reflected, std::abs(shellMean(gb, g, k, d) - shellMean(ub, u, k, d)));
+    if (at[k] > t_cross + 0.02 / vp) continue;
+    for (double d = 0.004; d < fine; d += 0.002) {
+      const double apart = std::abs(shellMean(gb, g, k, d) - shellMean(ub, u, k, d));
+      if (at[k] < t_cross) apart_before = std::max(apart_before, apart);
+      else reflected = std::max(reflected, apart);
+    }
   }
   const double probe = Rg + 0.015;
   auto arrival = [&](const Ball& b, const std::vector<std::vector<double>>& f) {
@@ -225,15 +242,17 @@ TEST(GradedTarget, ASphericalPWaveCrossesTheGradingWithoutReflection) {
     return at[best];  // to 1/200 of the run, 0.3% of the arrival
   };
   const double tu = arrival(ub, u), tg = arrival(gb, g);
-  std::printf("V_p %.4g m/s; incident %.4g m/s at the graded radius, reflected %.4g (%.2f%%); arrival at %.3g m: "
-              "uniform %.4g s, graded %.4g s (%+.2f%%); %zu against %zu particles\n",
-              vp, incident, reflected, 100 * reflected / incident, probe, tu, tg, 100 * (tg / tu - 1), gb.P.size(),
-              ub.P.size());
+  std::printf("V_p %.4g m/s; incident %.4g m/s at the graded radius, reflected %.4g (%.2f%%; before the "
+              "junction %.2f%%); arrival at %.3g m: uniform %.4g s, graded %.4g s (%+.2f%%); %zu against %zu "
+              "particles; the graded ball settled %.3g below rho(P0) inside\n",
+              vp, incident, reflected, 100 * reflected / incident, 100 * apart_before / incident, probe, tu, tg,
+              100 * (tg / tu - 1), gb.P.size(), ub.P.size(), 1.0 - fine_rho / sand.granular.density(kBallPressure));
   EXPECT_GT(incident, 0.0);
-  // The aim (issue 36) is 2%; measured 4.5% here (an earlier lattice: 6.1% off shells with no
-  // growth of h at all): the square lattice's junction with the shells reflects, not the growth
-  // of h (docs/validation.md, graded target). This bound holds what is measured, not the aim.
-  EXPECT_LT(reflected, 0.05 * incident);
+  EXPECT_LT(apart_before, 0.02 * incident) << "the two fine zones are in the same state";
+  // The aim (issue 36) is 2%; measured 2.84% here, at the shell 1 cm inside the junction (the
+  // inward pulse itself: 1.3-1.6% of the incident once referred back to the graded radius by
+  // d / R_g; docs/validation.md, graded target). This bound holds what is measured, not the aim.
+  EXPECT_LT(reflected, 0.03 * incident);
   EXPECT_NEAR(tg / tu, 1.0, 0.03);
 }
 
