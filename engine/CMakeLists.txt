@@ -24,6 +24,7 @@ add_library(craterlab_engine STATIC
   scene/crater_plan.cpp
   scene/lattice.cpp
   scene/graded_lattice.cpp
+  scene/graded_lattice_3d.cpp
   scene/particle_count.cpp
   measure/crater_profile.cpp
   measure/column_collapse.cpp

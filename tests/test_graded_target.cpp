@@ -10,6 +10,7 @@
 #include <map>
 
 #include "scene/graded_lattice.hpp"
+#include "scene/graded_lattice_3d.hpp"
 #include "scene/setup.hpp"
 #include "sph/integrator.hpp"
 #include "run_test_support.hpp"
@@ -36,6 +37,14 @@ nlohmann::json gradedImpact(double end_time) {
   j["resolution"]["graded_radius"] = 0.015;
   j["resolution"]["h_far"] = 0.0075;
   j["resolution"]["grading_ratio"] = 1.1;
+  return j;
+}
+
+/// The same scene in 3d, the quarter through the planes x = 0 and y = 0.
+nlohmann::json gradedImpact3dQuarter(double end_time) {
+  auto j = gradedImpact(end_time);
+  j["geometry"] = "3d";
+  j["symmetry"] = {{"x", true}, {"y", true}};
   return j;
 }
 
@@ -81,6 +90,49 @@ TEST(GradedTarget, TheLatticeIsUniformInsideAndGrowsByTheRatioOutside) {
   EXPECT_NEAR(largest, s.h_far, 0.05 * s.h_far);
   std::printf("%zu points (%zu inside the graded radius), area %.4g of %.4g m^2\n", pts.size(), inner, area,
               0.25 * M_PI * edge * edge);
+}
+
+// The 3d lattice (quarter, half, full): the cubic lattice as it is inside the junction, the
+// points' volumes tiling the hemisphere (of the azimuth the planes leave), the shells' spacing
+// up to h_far, and the quarter the full lattice's quarter in count.
+TEST(GradedTarget, The3dLatticeIsCubicInsideAndItsVolumesTileTheHemisphere) {
+  const double extent = 0.06;
+  std::map<int, size_t> counts;
+  for (int planes = 0; planes <= 2; ++planes) {
+    Scene s = gradedScene(0.002, 0.02, 0.005, 1.1);  // h_far reached within the extent
+    s.geometry = Geometry::ThreeD;
+    s.symmetry_x = planes >= 1;
+    s.symmetry_y = planes >= 2;
+    const auto pts = gradedPoints3d(s, extent);
+    const double share = planes == 0 ? 1.0 : planes == 1 ? 0.5 : 0.25;
+    double volume = 0.0, largest = 0.0;
+    size_t inner = 0;
+    for (const GradedPoint3d& p : pts) {
+      volume += p.volume;
+      largest = std::max(largest, p.spacing);
+      const double d = std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
+      if (d <= s.graded_radius) ++inner;
+      if (d <= s.graded_radius - 2.01 * s.h) {  // inside the junction's kernel: the cubic lattice as it is
+        EXPECT_EQ(p.spacing, s.h);
+        EXPECT_EQ(p.volume, s.h * s.h * s.h);
+        EXPECT_NEAR(std::fmod(std::abs(p.x) / s.h, 1.0), 0.5, 1e-9);
+      }
+      EXPECT_LT(p.z, 0.0);
+      if (s.symmetry_x) EXPECT_GT(p.x, 0.0);
+      if (s.symmetry_y) EXPECT_GT(p.y, 0.0);
+    }
+    const double hemisphere = share * 2.0 / 3.0 * M_PI * std::pow(extent, 3);
+    // Within the lattice's staircase at the junction (its surface times h / 2) and the junction's
+    // volume normalisation (a few percent of the shells it touches).
+    EXPECT_NEAR(volume, hemisphere, 0.02 * hemisphere);
+    EXPECT_NEAR(double(inner), share * 2.0 / 3.0 * M_PI * std::pow(s.graded_radius / s.h, 3),
+                share * 2.0 * M_PI * std::pow(s.graded_radius / s.h, 2));
+    EXPECT_NEAR(largest, s.h_far, 0.1 * s.h_far);
+    counts[planes] = pts.size();
+    std::printf("3d graded lattice, %d plane(s): %zu points (%zu inside the graded radius), volume %.4g of %.4g m^3\n",
+                planes, pts.size(), inner, volume, hemisphere);
+  }
+  EXPECT_NEAR(double(counts[2]), 0.25 * double(counts[0]), 0.05 * double(counts[2]));
 }
 
 // Momentum across the grading: the pair kernel at h_ab = (h_a + h_b) / 2 is one for both
@@ -275,6 +327,25 @@ TEST(GradedTarget, AQuickImpactKeepsItsEnergyAndIsThreadIndependentAndResumes) {
   EXPECT_GT(h_max, 1.5 * h_min);
   EXPECT_LT(std::abs(two.energyError()), 0.02);
   testutil::expectResumeIsBitIdentical(s, 0.00113, 0.002, two, "craterlab_graded");
+}
+
+TEST(GradedTarget, AGraded3dQuarterStaysQuiet) { testutil::expectQuiet(gradedImpact3dQuarter(0.05), "graded 3d quarter"); }
+
+TEST(GradedTarget, AQuick3dImpactKeepsItsEnergyAndIsThreadIndependentAndResumes) {
+  auto j = gradedImpact3dQuarter(0.002);
+  j["run"]["settle_time"] = 0.0005;
+  j["run"]["checkpoint_steps"] = 20;
+  const Scene s = parseScene(j);
+  const Simulation two = runOnOneAndTwoThreads(s, 0.002);
+  double h_max = 0.0;
+  const Particles& P = two.particles();
+  for (size_t i = 0; i < P.size(); ++i)
+    if (!P.fixed[i]) h_max = std::max(h_max, P.h[i]);
+  std::printf("graded 3d quarter quick impact: %zu particles, largest moving h %.3g m, energy error %.3g after 2 ms\n",
+              P.size(), h_max, two.energyError());
+  EXPECT_GT(h_max, 1.5 * s.h);
+  EXPECT_LT(std::abs(two.energyError()), 0.02);
+  testutil::expectResumeIsBitIdentical(s, 0.00113, 0.002, two, "craterlab_graded_3d");
 }
 
 TEST(GradedTarget, AFinerProjectileTouchesTheSurfaceAndKeepsItsEnergyOnAnyThreadCount) {

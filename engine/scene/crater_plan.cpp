@@ -143,7 +143,7 @@ nlohmann::json planScene(const Scene& s) {
   j["cost"] = pc["cost"];
   j["model"] = modelName(s);
   if (!s.geometry_reason.empty()) j["geometry_auto"] = s.geometry_reason;
-  // A graded target is built in rz only: no other model of it to offer.
+  // A graded target: its other geometries are not costed (its lattice is built to be counted).
   j["alternatives"] = s.graded() ? nlohmann::json::array() : alternatives(s);
   return j;
 }

@@ -100,6 +100,29 @@ void normaliseAreas(std::vector<GradedPoint>& pts, const std::vector<size_t>& fi
 
 }  // namespace
 
+std::vector<double> gradedShellSpacings(const Scene& s, double extent, double wall) {
+  const double h = s.h;
+  std::vector<double> out;
+  double spacing = h, edge = s.graded_radius;
+  const double wall_start = extent - wall;
+  while (edge < wall_start * (1.0 - 1e-12)) {
+    spacing = std::min(spacing * s.grading_ratio, s.h_far);
+    // The last graded shell ends where the wall begins (one thinner shell, or a wider one when
+    // the rest would be thinner than h).
+    if (wall_start - edge < spacing + h) spacing = wall_start - edge;
+    out.push_back(spacing);
+    edge += spacing;
+  }
+  // The container wall (the last `wall` of the radius) in layers of about h, at least two, as
+  // tight as the uniform lattice's (one layer of coarse rings would hold the sand back loosely).
+  if (wall > 0.0) {
+    const long layers = std::max(2L, std::lround((extent - edge) / h));
+    const double sp = (extent - edge) / double(layers);
+    for (long k = 0; k < layers; ++k) out.push_back(sp);
+  }
+  return out;
+}
+
 std::vector<GradedPoint> gradedPoints(const Scene& s, double extent, double wall) {
   std::vector<GradedPoint> pts;
   const double h = s.h, Rg = s.graded_radius;
@@ -114,11 +137,11 @@ std::vector<GradedPoint> gradedPoints(const Scene& s, double extent, double wall
       pts.push_back({r, z, h * h, h});
     }
   }
-  // Shells: spacing s_k = min(h q^(k+1), h_far), each centred half its spacing beyond the last
-  // one's outer edge, N_k = round(pi rho / (2 s_k)) rings at angles (j + 1/2) pi / (2 N_k) from
-  // the surface, each owning pi rho s_k / (2 N_k) of the shell's area.
-  double spacing = h, edge = Rg;
-  auto shell = [&](double sp) {  // one shell of spacing sp beyond `edge`
+  // Shells (gradedShellSpacings): each centred half its spacing s beyond the last one's outer
+  // edge, N = round(pi rho / (2 s)) rings at angles (j + 1/2) pi / (2 N) from the surface, each
+  // owning pi rho s / (2 N) of the shell's area.
+  double edge = Rg;
+  for (double sp : gradedShellSpacings(s, extent, wall)) {
     const double rho = edge + 0.5 * sp;
     const long n = std::max(1L, long(std::lround(0.5 * M_PI * rho / sp)));
     const double dtheta = 0.5 * M_PI / double(n), area = sp * rho * dtheta;
@@ -127,21 +150,6 @@ std::vector<GradedPoint> gradedPoints(const Scene& s, double extent, double wall
       pts.push_back({rho * std::cos(th), -rho * std::sin(th), area, std::sqrt(area)});
     }
     edge += sp;
-  };
-  const double wall_start = extent - wall;
-  while (edge < wall_start * (1.0 - 1e-12)) {
-    spacing = std::min(spacing * s.grading_ratio, s.h_far);
-    // The last graded shell ends where the wall begins (one thinner shell, or a wider one when
-    // the rest would be thinner than h).
-    if (wall_start - edge < spacing + h) spacing = wall_start - edge;
-    shell(spacing);
-  }
-  // The container wall (the last `wall` of the radius) in layers of about h, at least two, as
-  // tight as the uniform lattice's (one layer of coarse rings would hold the sand back loosely).
-  if (wall > 0.0) {
-    const long layers = std::max(2L, std::lround((extent - edge) / h));
-    const double sp = (extent - edge) / double(layers);
-    for (long k = 0; k < layers; ++k) shell(sp);
   }
   const std::vector<size_t> fix = junctionAndShells(pts, s, extent - wall);
   const ZOrder zo(pts);

@@ -18,6 +18,11 @@ struct GradedPoint {
   double spacing;   ///< the particle's smoothing length: h inside, on the shells their spacing
 };
 
+/// The spacings of the shells from the graded radius out to `extent`: s_k = min(h q^(k+1),
+/// h_far), the last one ending where the wall begins, then the wall (the last `wall` of the
+/// radius) in layers of about h, at least two. The r-z and the 3d lattice share them.
+std::vector<double> gradedShellSpacings(const Scene& s, double extent, double wall);
+
 /// The graded lattice's points within `extent` of the impact point (r, z) = (0, 0), in build
 /// order: the square lattice row by row from the surface down, then the shells outward; the
 /// last `wall` of the radius (the hemisphere's container) in at least two layers.

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "scene/graded_lattice.hpp"
+#include "scene/graded_lattice_3d.hpp"
 #include "scene/lattice.hpp"
 #include "scene/setup.hpp"
 
@@ -40,10 +41,18 @@ long rowCount(const LatticeAxis& ax, Pred pred) {
   return passing(std::max(ax.first, 0L), ax.last, +1, at) + passing(ax.first, std::min(ax.last, -1L), -1, at);
 }
 
-/// A graded target's points and wall points, from the points themselves (rz: few).
+/// A graded target's points and wall points, from the points themselves.
 void countGradedTarget(const Scene& s, ParticleCount& c) {
   TargetSpec T = s.target;
   T.shell = wallThickness(s);
+  if (s.geometry != Geometry::RZ) {
+    for (const GradedPoint3d& g : gradedPoints3d(s, T.radius, T.shell)) {
+      const Placement p = classify(T, g.x, g.y, g.z);
+      c.target += p.inside;
+      c.wall += p.inside && p.fixed;
+    }
+    return;
+  }
   for (const GradedPoint& g : gradedPoints(s, T.radius, T.shell)) {
     const Placement p = classify(T, g.r, 0.0, g.z);
     c.target += p.inside;

@@ -101,8 +101,6 @@ void checkScene(const Scene& s) {
   if (s.projectileSpacing() != s.h && s.geometry != Geometry::RZ)
     throw SceneError("resolution.projectile_h: a projectile finer than the sand is built in geometry \"rz\" only "
                      "(give h, or leave it out, for 3d)");
-  if (s.graded() && s.geometry != Geometry::RZ)
-    throw SceneError("resolution.graded_radius: a graded target is built in geometry \"rz\" only (give 0 for 3d)");
   if (s.graded() && s.projectile.present && s.graded_radius < 2.0 * s.projectile.radius)
     throw SceneError("resolution.graded_radius = " + std::to_string(s.graded_radius) +
                      " must be at least twice projectile.radius (the fine lattice holds the crater)");

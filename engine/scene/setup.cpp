@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "scene/graded_lattice.hpp"
+#include "scene/graded_lattice_3d.hpp"
 #include "scene/lattice.hpp"
 #include "util/config_reader.hpp"
 
@@ -46,14 +47,27 @@ double jitterDraw(long seed, uint64_t n) {
 }  // namespace
 
 namespace {
-/// The graded r-z target (graded_lattice.hpp): each ring's mass from its area, its smoothing
-/// length its spacing, the wall (wallThickness) in two layers at least.
+/// The graded target (graded_lattice.hpp, r-z; graded_lattice_3d.hpp): each particle's mass
+/// from its area (a ring's) or volume, its smoothing length its spacing, the wall
+/// (wallThickness) in two layers at least.
 void buildGradedTarget(const Scene& s, const Material& m, Particles& P) {
   const TargetSpec& T = s.target;  // a hemisphere (checkScene)
   const double rho0 = m.granular.rho0();
   uint64_t draws = 0;
   TargetSpec here = T;
   here.shell = wallThickness(s);  // its rings in two layers at least (gradedPoints)
+  if (s.geometry != Geometry::RZ) {
+    for (const GradedPoint3d& g : gradedPoints3d(s, T.radius, here.shell)) {
+      const Placement pl = classify(here, g.x, g.y, g.z);
+      if (!pl.inside) continue;
+      Vec3 at(g.x, g.y, g.z);
+      if (s.jitter > 0.0 && !pl.fixed)
+        for (int a = 0; a < 3; ++a) at[a] += s.jitter * g.spacing * jitterDraw(s.seed, draws++);
+      const double rho = m.granular.density(rho0 * s.gravity * (-g.z));  // lithostatic, docs/model.md 5
+      P.add(at, Vec3::Zero(), rho, rho * g.volume, kTargetMaterial, pl.fixed, kTarget, g.spacing);
+    }
+    return;
+  }
   for (const GradedPoint& g : gradedPoints(s, T.radius, here.shell)) {
     const Placement pl = classify(here, g.r, 0.0, g.z);
     if (!pl.inside) continue;
