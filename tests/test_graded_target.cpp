@@ -118,8 +118,8 @@ TEST(GradedTarget, The3dLatticeIsCubicInsideAndItsVolumesTileTheHemisphere) {
         EXPECT_NEAR(std::fmod(std::abs(p.x) / s.h, 1.0), 0.5, 1e-9);
       }
       EXPECT_LT(p.z, 0.0);
-      if (s.symmetry_x) EXPECT_GT(p.x, 0.0);
-      if (s.symmetry_y) EXPECT_GT(p.y, 0.0);
+      if (s.symmetry_x) { EXPECT_GT(p.x, 0.0); }
+      if (s.symmetry_y) { EXPECT_GT(p.y, 0.0); }
     }
     const double hemisphere = share * 2.0 / 3.0 * M_PI * std::pow(extent, 3);
     // Within the lattice's staircase at the junction (its surface times h / 2) and the junction's
@@ -301,7 +301,7 @@ TEST(GradedTarget, ASphericalPWaveCrossesTheGradingWithoutReflection) {
               100 * (tg / tu - 1), gb.P.size(), ub.P.size(), 1.0 - fine_rho / sand.granular.density(kBallPressure));
   EXPECT_GT(incident, 0.0);
   EXPECT_LT(apart_before, 0.02 * incident) << "the two fine zones are in the same state";
-  // The aim (issue 36) is 2%; measured 2.84% here, at the shell 1 cm inside the junction (the
+  // The aim (issue 36) is 2%; measured 2.83% here, at the shell 1 cm inside the junction (the
   // inward pulse itself: 1.3-1.6% of the incident once referred back to the graded radius by
   // d / R_g; docs/validation.md, graded target). This bound holds what is measured, not the aim.
   EXPECT_LT(reflected, 0.03 * incident);
@@ -311,8 +311,10 @@ TEST(GradedTarget, ASphericalPWaveCrossesTheGradingWithoutReflection) {
 // The graded target settles as quietly as the uniform one (test_quiet_target's bounds).
 TEST(GradedTarget, AnUnstruckGradedTargetStaysQuiet) { testutil::expectQuiet(gradedImpact(0.05), "graded rz"); }
 
-TEST(GradedTarget, AQuickImpactKeepsItsEnergyAndIsThreadIndependentAndResumes) {
-  auto j = gradedImpact(0.002);
+namespace {
+/// The quick graded impact j run to 2 ms on 1 and 2 threads (bit for bit), resumed (bit for bit):
+/// the moving particles' h from h to beyond 1.5 h, the energy within 2%.
+void expectQuickGradedImpact(nlohmann::json j, const char* label) {
   j["run"]["settle_time"] = 0.0005;
   j["run"]["checkpoint_steps"] = 20;
   const Scene s = parseScene(j);
@@ -321,31 +323,23 @@ TEST(GradedTarget, AQuickImpactKeepsItsEnergyAndIsThreadIndependentAndResumes) {
   const Particles& P = two.particles();
   for (size_t i = 0; i < P.size(); ++i)
     if (!P.fixed[i]) { h_min = std::min(h_min, P.h[i]); h_max = std::max(h_max, P.h[i]); }
-  std::printf("graded quick impact: %zu particles, moving ones' h %.3g to %.3g m, energy error %.3g after 2 ms\n",
-              two.particles().size(), h_min, h_max, two.energyError());
-  EXPECT_EQ(h_min, 0.0025);
+  std::printf("%s quick impact: %zu particles, moving ones' h %.3g to %.3g m, energy error %.3g after 2 ms\n", label,
+              P.size(), h_min, h_max, two.energyError());
+  EXPECT_EQ(h_min, s.h);
   EXPECT_GT(h_max, 1.5 * h_min);
   EXPECT_LT(std::abs(two.energyError()), 0.02);
-  testutil::expectResumeIsBitIdentical(s, 0.00113, 0.002, two, "craterlab_graded");
+  testutil::expectResumeIsBitIdentical(s, 0.00113, 0.002, two, std::string("craterlab_") + label);
+}
+}  // namespace
+
+TEST(GradedTarget, AQuickImpactKeepsItsEnergyAndIsThreadIndependentAndResumes) {
+  expectQuickGradedImpact(gradedImpact(0.002), "graded_rz");
 }
 
 TEST(GradedTarget, AGraded3dQuarterStaysQuiet) { testutil::expectQuiet(gradedImpact3dQuarter(0.05), "graded 3d quarter"); }
 
 TEST(GradedTarget, AQuick3dImpactKeepsItsEnergyAndIsThreadIndependentAndResumes) {
-  auto j = gradedImpact3dQuarter(0.002);
-  j["run"]["settle_time"] = 0.0005;
-  j["run"]["checkpoint_steps"] = 20;
-  const Scene s = parseScene(j);
-  const Simulation two = runOnOneAndTwoThreads(s, 0.002);
-  double h_max = 0.0;
-  const Particles& P = two.particles();
-  for (size_t i = 0; i < P.size(); ++i)
-    if (!P.fixed[i]) h_max = std::max(h_max, P.h[i]);
-  std::printf("graded 3d quarter quick impact: %zu particles, largest moving h %.3g m, energy error %.3g after 2 ms\n",
-              P.size(), h_max, two.energyError());
-  EXPECT_GT(h_max, 1.5 * s.h);
-  EXPECT_LT(std::abs(two.energyError()), 0.02);
-  testutil::expectResumeIsBitIdentical(s, 0.00113, 0.002, two, "craterlab_graded_3d");
+  expectQuickGradedImpact(gradedImpact3dQuarter(0.002), "graded_3d_quarter");
 }
 
 TEST(GradedTarget, AFinerProjectileTouchesTheSurfaceAndKeepsItsEnergyOnAnyThreadCount) {

@@ -95,9 +95,10 @@ struct Scene {
   /// body's round-off (docs/validation.md, replicates). 0, the published lattice, by default.
   double jitter = 0.0;
   long seed = 0;            ///< resolution.seed: which jitter (a replicate's member number)
-  /// A graded target (docs/model.md 1c; rz): the lattice spacing is h within graded_radius of
-  /// the impact point, then grows by `grading_ratio` per hemispherical shell up to h_far. Each
-  /// particle carries its spacing as its smoothing length. graded_radius 0: the uniform lattice.
+  /// A graded target (docs/model.md 1c; a hemisphere, rz or 3d): the lattice spacing is h within
+  /// graded_radius of the impact point, then grows by `grading_ratio` per hemispherical shell up
+  /// to h_far. Each particle carries its spacing as its smoothing length. graded_radius 0: the
+  /// uniform lattice.
   double graded_radius = 0.0;
   double h_far = 0.0;
   double grading_ratio = 1.1;
