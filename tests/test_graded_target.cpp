@@ -303,7 +303,7 @@ TEST(GradedTarget, ASphericalPWaveCrossesTheGradingWithoutReflection) {
   EXPECT_LT(apart_before, 0.02 * incident) << "the two fine zones are in the same state";
   // The aim (issue 36) is 2%; measured 2.83% here, at the shell 1 cm inside the junction (the
   // inward pulse itself: 1.3-1.6% of the incident once referred back to the graded radius by
-  // d / R_g; docs/validation.md, graded target). This bound holds what is measured, not the aim.
+  // d / R_g; docs/graded_target.md). This bound holds what is measured, not the aim.
   EXPECT_LT(reflected, 0.03 * incident);
   EXPECT_NEAR(tg / tu, 1.0, 0.03);
 }
