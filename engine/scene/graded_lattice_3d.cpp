@@ -47,8 +47,8 @@ class PointGrid {
     cells_.assign(size_t(n_[0] * n_[1] * n_[2]), {});
     for (size_t i = 0; i < pts.size(); ++i) cells_[index(cellOf(pts[i].x, 0), cellOf(pts[i].y, 1), cellOf(pts[i].z, 2))].push_back(uint32_t(i));
   }
-  /// f(j, dx, dy, dz) for every point j (or image) within `cell` of point a in each coordinate,
-  /// (dx, dy, dz) = a - j's position; a itself is left out.
+  /// f(j, dx, dy, dz) for every point j (or image) in the 27 cells about point a (so every one
+  /// within `cell` of it, and some beyond), (dx, dy, dz) = a - j's position; a itself left out.
   template <class F>
   void around(const GradedPoint3d& a, F&& f) const {
     for (const auto& im : images_) {
