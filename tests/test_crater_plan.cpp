@@ -185,3 +185,38 @@ TEST(CraterPlan, ListsTheCheaperModelsOfTheSameSceneWithTheirParticleCounts) {
   }
   std::filesystem::remove(file);
 }
+
+// With individual steps a graded target's coarse particles take longer steps (docs/model.md
+// 1c): the plan counts each built particle with h_i / h = 2^(n + f) at 2^-n (1 - f / 2) of the
+// fine steps, the power-of-two bins' rounding averaged over where the fine step falls in its
+// bin; with global steps every particle at the fine step.
+TEST(CraterPlan, GradedCostCountsCoarseParticlesAtTheirLongerSteps) {
+  auto j = testutil::smallImpactScene(0.08, 0.0025, 0.001);
+  j["geometry"] = "rz";
+  j["resolution"]["graded_radius"] = 0.015;
+  j["resolution"]["h_far"] = 0.01;
+  j["resolution"]["grading_ratio"] = 1.3;
+  j["run"]["settle_time"] = 0.0;
+  const Scene s = parseScene(j);
+  ASSERT_TRUE(s.individual_steps);
+  Particles P;
+  buildTarget(s, s.targetMaterial(), P);
+  buildProjectile(s, s.projectileMaterial(), P);
+  double stepped = 0.0;
+  for (size_t i = 0; i < P.size(); ++i) {
+    const double x = std::log2(P.h[i] / s.h), n = std::floor(x);
+    stepped += std::exp2(-n) * (1.0 - 0.5 * (x - n));
+  }
+  const auto plan = planScene(s);
+  const auto& cost = plan["cost"];
+  EXPECT_NEAR(cost["particles_per_fine_step"].get<double>(), stepped, 1e-9 * stepped);
+  EXPECT_LT(stepped, 0.85 * double(P.size()));  // the coarse shells save 19% here, the wall is a third
+  EXPECT_NEAR(cost["wall_s_at_most"].get<double>(),
+              cost["end_time_s"].get<double>() / cost["time_step_s"].get<double>() * stepped *
+                  cost["seconds_per_particle_step"].get<double>(),
+              1e-3 * cost["wall_s_at_most"].get<double>());
+
+  j["numerics"]["time_steps"] = "global";
+  const auto global = planScene(parseScene(j));
+  EXPECT_EQ(global["cost"]["particles_per_fine_step"].get<double>(), double(P.size()));
+}

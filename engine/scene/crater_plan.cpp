@@ -38,7 +38,9 @@ nlohmann::json particlesAndCost(const Scene& s) {
   const double dt = s.individual_steps ? s.run.cfl * s.h / c_sand : s.run.cfl * s.h / (c + speed);
   const double steps = s.run.end_time / dt;
   const double per_step = s.individual_steps ? kSecondsPerParticleStepIndividual : kSecondsPerParticleStep;
-  const double wall = steps * n.total * per_step;
+  // With individual steps a graded target's coarse shells take longer steps (ParticleCount::
+  // stepped); with global steps every particle takes the fine one.
+  const double wall = steps * (s.individual_steps ? n.stepped : n.total) * per_step;
   nlohmann::json j;
   auto count = [](double v) { return nlohmann::json(static_cast<unsigned long long>(std::llround(v))); };
   j["particles"] = {{"total", count(n.total)}, {"target", count(n.target)}, {"wall", count(n.wall)},
@@ -50,6 +52,7 @@ nlohmann::json particlesAndCost(const Scene& s) {
                {"wall_s_at_most", wall},
                {"auto_end", s.run.auto_end},
                {"time_steps", s.individual_steps ? "individual" : "global"},
+               {"particles_per_fine_step", s.individual_steps ? n.stepped : n.total},
                {"seconds_per_particle_step", per_step}};
   return j;
 }
@@ -191,6 +194,14 @@ std::string describePlan(const nlohmann::json& j) {
                 k["auto_end"].get<bool>() ? " (auto end: usually fewer)" : "", k["wall_s_at_most"].get<double>(),
                 1e6 * k["seconds_per_particle_step"].get<double>());
   out += line;
+  const double per_fine = k.value("particles_per_fine_step", n["total"].get<double>());
+  if (per_fine < 0.999 * n["total"].get<double>()) {
+    std::snprintf(line, sizeof line,
+                  "  (individual steps: the coarse particles' longer steps make that %.0f particle steps per fine "
+                  "step, not %llu)\n",
+                  per_fine, n["total"].get<unsigned long long>());
+    out += line;
+  }
   if (j.contains("geometry_auto")) out += "geometry auto: " + j["geometry_auto"].get<std::string>() + "\n";
   if (!j["alternatives"].empty()) out += "the same scene modelled otherwise:\n";
   for (const auto& a : j["alternatives"]) {

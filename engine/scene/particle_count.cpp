@@ -41,23 +41,31 @@ long rowCount(const LatticeAxis& ax, Pred pred) {
   return passing(std::max(ax.first, 0L), ax.last, +1, at) + passing(ax.first, std::min(ax.last, -1L), -1, at);
 }
 
-/// A graded target's points and wall points, from the points themselves.
+/// The share of a fine step a particle of this spacing takes with individual steps. Its
+/// Courant step (docs/model.md 1) is r = spacing / h fine steps, and the step bins round both
+/// down to powers of two (block_integrator.cpp). Where the fine step falls within its bin is
+/// not known before the run: averaged over it, a particle with r = 2^(n + f) (0 <= f < 1)
+/// takes 2^-n (1 - f / 2) of the fine steps. So r = 1 counts 1, r = 2 counts 1/2, and a wall
+/// layer a hair finer than h about 1. The sound speed is the floor's for all (the bound).
+double stepShare(double spacing, double h) {
+  const double x = std::log2(spacing / h), n = std::floor(x);
+  return std::exp2(-n) * (1.0 - 0.5 * (x - n));
+}
+
+/// A graded target's points, wall points and step-weighted points, from the points themselves.
 void countGradedTarget(const Scene& s, ParticleCount& c) {
   TargetSpec T = s.target;
   T.shell = wallThickness(s);
-  if (s.geometry != Geometry::RZ) {
-    for (const GradedPoint3d& g : gradedPoints3d(s, T.radius, T.shell)) {
-      const Placement p = classify(T, g.x, g.y, g.z);
-      c.target += p.inside;
-      c.wall += p.inside && p.fixed;
-    }
-    return;
-  }
-  for (const GradedPoint& g : gradedPoints(s, T.radius, T.shell)) {
-    const Placement p = classify(T, g.r, 0.0, g.z);
+  auto add = [&](const Placement& p, double spacing) {
     c.target += p.inside;
     c.wall += p.inside && p.fixed;
+    if (p.inside) c.stepped += stepShare(spacing, s.h);
+  };
+  if (s.geometry != Geometry::RZ) {
+    for (const GradedPoint3d& g : gradedPoints3d(s, T.radius, T.shell)) add(classify(T, g.x, g.y, g.z), g.spacing);
+    return;
   }
+  for (const GradedPoint& g : gradedPoints(s, T.radius, T.shell)) add(classify(T, g.r, 0.0, g.z), g.spacing);
 }
 
 /// The target's points and wall points, row by row.
@@ -164,6 +172,9 @@ ParticleCount countParticles(const Scene& s) {
     countProjectile(s, c);
   }
   c.total = c.target + c.projectile;
+  // A uniform target steps at the fine step throughout; the projectile's particles (finer with
+  // resolution.projectile_h, but few) are counted at it too.
+  c.stepped = (s.graded() ? c.stepped : c.target) + c.projectile;
   // Per particle: the fields and their midpoint copy, two rate sets, the packed neighbour
   // data and the diagnostics (about 2.6 kB, measured 1.8-2.0 kB on the quick scenes), plus
   // 4 bytes per neighbour-list candidate for the run's and the settling's lists.

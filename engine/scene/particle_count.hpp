@@ -13,6 +13,11 @@ namespace crater {
 
 struct ParticleCount {
   double total = 0, target = 0, wall = 0, projectile = 0;
+  /// Particle steps per step of the fine lattice, with individual time steps: each particle
+  /// counts 2^-k, its Courant step being 2^k fine steps (k = floor(log2(spacing / h)), as the
+  /// step bins round it). It equals `total` on a uniform lattice; a graded target's coarse
+  /// shells count less.
+  double stepped = 0;
   bool exact = true;       ///< false: estimated from the volumes (too many to count)
   double bytes = 0;        ///< memory the run will take, estimated [bytes]
 };
