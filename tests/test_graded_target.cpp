@@ -243,11 +243,13 @@ std::vector<std::vector<double>> waveField(const Ball& ball, const std::vector<d
 // a spherical P-wave from inside the fine zone. The wave amplitudes are shell means (the radial
 // velocity averaged over all rings within 1 mm of a radius): the reflection from a spherical
 // grading is as coherent as the wave, the rings' own jitter of the truncated kernel is not.
-// Reflected: the mean of graded minus uniform over the fine zone's shells more than two
-// kernels inside the junction (the fine lattice is the same one), once the pulse has reached
-// the graded radius, against the incident shell mean there. The same difference before the
-// pulse reaches the junction shows how far the two fine zones' states agree. Transmitted: the
-// shell mean's peak 1.5 cm beyond the grading, against the uniform ball's.
+// Reflected: on each of the fine zone's shells more than two kernels inside the junction (the
+// fine lattice is the same one), the largest graded minus uniform once the pulse has reached
+// the graded radius, against the incident pulse's peak on the same shell (a spherical wave's
+// amplitude goes as 1 / d both ways, so this is the junction's reflection coefficient, wherever
+// it is read). The same difference before the pulse reaches the junction shows how far the two
+// fine zones' states agree. Transmitted: the shell mean's peak 1.5 cm beyond the grading,
+// against the uniform ball's.
 TEST(GradedTarget, ASphericalPWaveCrossesTheGradingWithoutReflection) {
   const Material sand = testutil::quartz();
   const double vp = sand.granular.vp(kBallPressure);
@@ -275,16 +277,24 @@ TEST(GradedTarget, ASphericalPWaveCrossesTheGradingWithoutReflection) {
       if (std::abs(b.dist[i] - d) < 0.001) { sum += f[k][i]; ++n; }
     return n ? sum / n : 0.0;
   };
-  double incident = 0.0, reflected = 0.0, apart_before = 0.0;
+  // The shells read: from 1.6 cm (the outgoing pulse, centred at 1.2 cm and 6 mm wide, has
+  // left them before its reflection comes back) to `fine`.
+  double incident_at_rg = 0.0, reflected = 0.0, apart_before = 0.0;
   const double t_cross = (Rg - 0.012) / vp;
-  for (size_t k = 0; k < at.size(); ++k) {
-    incident = std::max(incident, std::abs(shellMean(ub, u, k, Rg)));
-    if (at[k] > t_cross + 0.02 / vp) continue;
-    for (double d = 0.004; d < fine; d += 0.002) {
+  for (size_t k = 0; k < at.size(); ++k) incident_at_rg = std::max(incident_at_rg, std::abs(shellMean(ub, u, k, Rg)));
+  for (double d = 0.016; d < fine; d += 0.002) {
+    double incident = 0.0, back = 0.0, before = 0.0;
+    for (size_t k = 0; k < at.size() && at[k] <= t_cross + 0.02 / vp; ++k) {
       const double apart = std::abs(shellMean(gb, g, k, d) - shellMean(ub, u, k, d));
-      if (at[k] < t_cross) apart_before = std::max(apart_before, apart);
-      else reflected = std::max(reflected, apart);
+      if (at[k] < t_cross) {
+        incident = std::max(incident, std::abs(shellMean(ub, u, k, d)));
+        before = std::max(before, apart);
+      } else {
+        back = std::max(back, apart);
+      }
     }
+    reflected = std::max(reflected, back / incident);
+    apart_before = std::max(apart_before, before / incident);
   }
   const double probe = Rg + 0.015;
   auto arrival = [&](const Ball& b, const std::vector<std::vector<double>>& f) {
@@ -294,17 +304,14 @@ TEST(GradedTarget, ASphericalPWaveCrossesTheGradingWithoutReflection) {
     return at[best];  // to 1/200 of the run, 0.3% of the arrival
   };
   const double tu = arrival(ub, u), tg = arrival(gb, g);
-  std::printf("V_p %.4g m/s; incident %.4g m/s at the graded radius, reflected %.4g (%.2f%%; before the "
-              "junction %.2f%%); arrival at %.3g m: uniform %.4g s, graded %.4g s (%+.2f%%); %zu against %zu "
-              "particles; the graded ball settled %.3g below rho(P0) inside\n",
-              vp, incident, reflected, 100 * reflected / incident, 100 * apart_before / incident, probe, tu, tg,
-              100 * (tg / tu - 1), gb.P.size(), ub.P.size(), 1.0 - fine_rho / sand.granular.density(kBallPressure));
-  EXPECT_GT(incident, 0.0);
-  EXPECT_LT(apart_before, 0.02 * incident) << "the two fine zones are in the same state";
-  // The aim (issue 36) is 2%; measured 2.83% here, at the shell 1 cm inside the junction (the
-  // inward pulse itself: 1.3-1.6% of the incident once referred back to the graded radius by
-  // d / R_g; docs/graded_target.md). This bound holds what is measured, not the aim.
-  EXPECT_LT(reflected, 0.03 * incident);
+  std::printf("V_p %.4g m/s; incident %.4g m/s at the graded radius; reflected %.2f%% of the incident on "
+              "the same shell (before the junction %.2f%%); arrival at %.3g m: uniform %.4g s, graded %.4g s "
+              "(%+.2f%%); %zu against %zu particles; the graded ball settled %.3g below rho(P0) inside\n",
+              vp, incident_at_rg, 100 * reflected, 100 * apart_before, probe, tu, tg, 100 * (tg / tu - 1),
+              gb.P.size(), ub.P.size(), 1.0 - fine_rho / sand.granular.density(kBallPressure));
+  EXPECT_GT(incident_at_rg, 0.0);
+  EXPECT_LT(apart_before, 0.02) << "the two fine zones are in the same state";
+  EXPECT_LT(reflected, 0.02);  // issue 36
   EXPECT_NEAR(tg / tu, 1.0, 0.03);
 }
 
