@@ -39,14 +39,7 @@ void CellGrid::build(const std::vector<Eigen::Vector3d>& pos, double radius, boo
   const size_t ncell = size_t(n_[0] * n_[1] * n_[2]);
   cell_of_.resize(n);
 #pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < n; ++i) {
-    int64_t c[3];
-    for (int d = 0; d < 3; ++d) {
-      const double f = (flat_y && d == 1) ? 0.0 : std::floor((pos[i][d] - lo[d]) * inv);
-      c[d] = int64_t(std::clamp(f, 0.0, double(n_[d] - 1)));
-    }
-    cell_of_[i] = uint32_t((c[2] * n_[1] + c[1]) * n_[0] + c[0]);
-  }
+  for (size_t i = 0; i < n; ++i) cell_of_[i] = uint32_t(cellOf(pos[i]));
   // Counting sort (stable: ties keep index order).
   cell_start_.assign(ncell + 1, 0);
   for (size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
@@ -54,6 +47,16 @@ void CellGrid::build(const std::vector<Eigen::Vector3d>& pos, double radius, boo
   order_.resize(n);
   std::vector<uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = uint32_t(i);
+}
+
+size_t CellGrid::cellOf(const Eigen::Vector3d& p) const {
+  const double inv = 1.0 / cell_;
+  int64_t c[3];
+  for (int d = 0; d < 3; ++d) {
+    const double f = (flat_y_ && d == 1) ? 0.0 : std::floor((p[d] - lo_[d]) * inv);
+    c[d] = int64_t(std::clamp(f, 0.0, double(n_[d] - 1)));
+  }
+  return size_t((c[2] * n_[1] + c[1]) * n_[0] + c[0]);
 }
 
 int CellGrid::neighbourRanges(size_t c, Ranges& out) const {

@@ -37,6 +37,9 @@ class CellGrid {
   /// The candidate ranges within `reach` of any point of cell c (a window of
   /// ceil(reach / cell) cells each way: a search wider than the grid's radius).
   void neighbourRanges(size_t c, double reach, std::vector<Range>& out) const;
+  /// The cell a point p would be sorted into (clamped into the window as build does: the
+  /// clamp only brings points closer, so a window around it still holds every point in reach).
+  size_t cellOf(const Eigen::Vector3d& p) const;
 
  private:
   double cell_ = 1.0;

@@ -126,6 +126,7 @@ void RateEvaluator::rebuild(const Particles& P) {
     slot_of[grid_.original(k)] = uint32_t(k);
     if (grid_.original(k) < n) real_slots_.push_back(uint32_t(k));
   }
+  if (cfg_.variable_h) buildHClasses(pos, cfg_.geometry == Geometry::RZ);
   // Candidate lists in the grid's fixed order (sorted slot order within each row).
   const double reach2 = reach * reach;
   std::vector<std::vector<uint32_t>> lists(real_slots_.size());
@@ -142,7 +143,7 @@ void RateEvaluator::rebuild(const Particles& P) {
     while (grid_.cellStart(lo + 1) <= ki) ++lo;
     auto& L = lists[r];
     if (cfg_.variable_h) {
-      addVariableCandidates(P, lo, ki, pos, L);
+      addVariableCandidates(ki, pos, slot_of, L);
       continue;
     }
     CellGrid::Ranges ranges;
@@ -159,26 +160,55 @@ void RateEvaluator::rebuild(const Particles& P) {
   flatten(lists, list_start_, list_);
 }
 
-void RateEvaluator::addVariableCandidates(const Particles& P, size_t cell, uint32_t ki, const std::vector<Vec3>& pos,
-                                          std::vector<uint32_t>& L) const {
-  // Candidates j of particle i within (support + skin) h_ab, in the grid's sorted order; the
-  // reach is symmetric in the pair, so both rows hold the pair or neither does.
-  const size_t n = P.size();
-  auto hOf = [&](uint32_t k) {
-    const uint32_t s = packed_src_[k];
-    return hmove_[s < n ? s : ghosts_[s - n].src];
-  };
-  const Vec3& xi = pos[packed_src_[ki]];
-  const double hi = hOf(ki);
+void RateEvaluator::buildHClasses(const std::vector<Vec3>& pos, bool flat_y) {
+  const size_t n = hmove_.size(), total = pos.size();
+  h_point_.resize(total);
+  double h_min = h_max_;
+  for (size_t o = 0; o < total; ++o) {
+    h_point_[o] = hmove_[o < n ? o : ghosts_[o - n].src];
+    h_min = std::min(h_min, h_point_[o]);
+  }
+  // Class k: h in [h_min 2^k, h_min 2^(k+1)).
+  auto classOf = [&](double h) { return size_t(std::max(0.0, std::floor(std::log2(h / h_min)))); };
+  h_classes_.assign(classOf(h_max_) + 1, HClass{});
+  for (size_t o = 0; o < total; ++o) {
+    HClass& c = h_classes_[classOf(h_point_[o])];
+    c.members.push_back(uint32_t(o));
+    c.h_max = std::max(c.h_max, h_point_[o]);
+  }
   const double per_h = cfg_.support * (1.0 + GaussianKernel::kTieTolerance) + kSkin;
+  std::vector<Vec3> sub;
+  for (HClass& c : h_classes_) {
+    if (c.members.empty()) continue;
+    sub.resize(c.members.size());
+    for (size_t k = 0; k < sub.size(); ++k) sub[k] = pos[c.members[k]];
+    c.grid.build(sub, per_h * c.h_max, flat_y);  // its own pairs: the uniform search's window
+  }
+}
+
+void RateEvaluator::addVariableCandidates(uint32_t ki, const std::vector<Vec3>& pos,
+                                          const std::vector<uint32_t>& slot_of, std::vector<uint32_t>& L) const {
+  // Candidates j of particle i within (support + skin) h_ab; the reach is symmetric in the
+  // pair, so both rows hold the pair or neither does. Each class is searched as wide as its
+  // coarsest member needs; the list then sorted into slot order, the order of a single grid's
+  // sweep, so that the pair sums add in the same order as with one grid.
+  const double per_h = cfg_.support * (1.0 + GaussianKernel::kTieTolerance) + kSkin;
+  const uint32_t oi = packed_src_[ki];
+  const Vec3& xi = pos[oi];
+  const double hi = h_point_[oi];
   thread_local std::vector<CellGrid::Range> ranges;
-  grid_.neighbourRanges(cell, searchReach(hi), ranges);
-  for (const CellGrid::Range& q : ranges)
-    for (uint32_t kj = q.begin; kj < q.end; ++kj) {
-      if (kj == ki) continue;
-      const double reach = per_h * 0.5 * (hi + hOf(kj));
-      if ((pos[packed_src_[kj]] - xi).squaredNorm() < reach * reach) L.push_back(kj);
-    }
+  for (const HClass& c : h_classes_) {
+    if (c.members.empty()) continue;
+    c.grid.neighbourRanges(c.grid.cellOf(xi), per_h * 0.5 * (hi + c.h_max), ranges);
+    for (const CellGrid::Range& q : ranges)
+      for (uint32_t k = q.begin; k < q.end; ++k) {
+        const uint32_t o = c.members[c.grid.original(k)];
+        if (o == oi) continue;
+        const double reach = per_h * 0.5 * (hi + h_point_[o]);
+        if ((pos[o] - xi).squaredNorm() < reach * reach) L.push_back(slot_of[o]);
+      }
+  }
+  std::sort(L.begin(), L.end());
 }
 
 }  // namespace crater

@@ -134,8 +134,19 @@ class RateEvaluator {
   /// ghosts_ for the particles within `reach` of a boundary; returns the real positions followed
   /// by the ghosts' (rebuild).
   std::vector<Vec3> makeGhosts(const Particles& P, double reach);
-  /// Variable h: particle ki's (sorted slot) candidates from the cells around `cell` (rebuild).
-  void addVariableCandidates(const Particles& P, size_t cell, uint32_t ki, const std::vector<Vec3>& pos,
+  /// Variable h: the points (real and ghost) in classes of h a factor 2 wide, each class in a
+  /// grid of its own cells, so that a fine particle searches the coarse ones as wide as they
+  /// need and its fine neighbours no wider than a uniform lattice's (rebuild).
+  struct HClass {
+    std::vector<uint32_t> members;  ///< point indices (real, then ghosts: n + k), ascending
+    double h_max = 0.0;
+    CellGrid grid;                  ///< over the members' positions
+  };
+  std::vector<HClass> h_classes_;
+  std::vector<double> h_point_;     ///< per point (real, then ghosts): its h
+  void buildHClasses(const std::vector<Vec3>& pos, bool flat_y);
+  /// Variable h: particle ki's (sorted slot) candidates, in ascending slot order (rebuild).
+  void addVariableCandidates(uint32_t ki, const std::vector<Vec3>& pos, const std::vector<uint32_t>& slot_of,
                              std::vector<uint32_t>& L) const;
   /// ghost_start_, ghost_slots_ from the packed slots of the ghosts (rebuild).
   void indexGhostSlots(size_t n);
