@@ -10,6 +10,9 @@
 #include "util/config_reader.hpp"
 #include "run/simulation.hpp"
 #include "study.hpp"
+#include "test_support.hpp"
+
+#include <stdexcept>
 
 using namespace crater;
 
@@ -40,5 +43,40 @@ TEST(ExtremesCorners, EveryCornerIsStableOverItsFirstMilliseconds) {
     std::printf("%s: %zu particles, %ld steps, energy error %.3g%%, deficit %.3g%%, dt %.3g..%.3g s\n", what.c_str(),
                 sim.particles().size(), sim.steps(), 100 * sim.energyError(), 100 * sim.energyDeficit(),
                 sim.watch().dt_min, sim.watch().dt_max);
+  }
+}
+
+// A run whose time step collapses names the particle that set it, where it is and how it
+// moves, so that the user sees a lone runaway particle (a jet, an escaped ring) at once.
+TEST(ExtremesCorners, ACollapsedStepNamesTheParticleThatSetIt) {
+  auto j = testutil::smallImpactScene(0.04, 0.005, 0.001);
+  j["geometry"] = "rz";
+  j["run"]["settle_time"] = 0.0;
+  j["numerics"]["time_steps"] = "global";
+  Simulation sim(parseScene(j));
+  sim.prepareTarget();
+  sim.strike();
+  // Two sand particles flung together a metre above the target, alone: their Courant step
+  // h / (h |div v|) is far below 1e-14 s, and nothing else is near them.
+  Particles& P = sim.particles();
+  std::vector<size_t> sand;
+  for (size_t i = 0; i < P.size() && sand.size() < 2; ++i)
+    if (P.body[i] == kTarget && !P.fixed[i]) sand.push_back(i);
+  P.x[sand[0]] = Eigen::Vector3d(0.02, 0.0, 1.0);
+  P.x[sand[1]] = Eigen::Vector3d(0.02, 0.0, 1.002);
+  P.v[sand[0]] = Eigen::Vector3d(0.0, 0.0, 1e13);
+  P.v[sand[1]] = Eigen::Vector3d(0.0, 0.0, -1e13);
+  try {
+    sim.step(1e-6);
+    FAIL() << "the step did not collapse";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    std::printf("%s\n", msg.c_str());
+    EXPECT_NE(msg.find("time step collapsed"), std::string::npos);
+    const bool named = msg.find("particle " + std::to_string(P.id[sand[0]]) + "'s (target, x = 0.02, 0, 1") !=
+                           std::string::npos ||
+                       msg.find("particle " + std::to_string(P.id[sand[1]]) + "'s (target, x = 0.02, 0, 1") !=
+                           std::string::npos;
+    EXPECT_TRUE(named) << msg;
   }
 }

@@ -169,8 +169,26 @@ double Simulation::step(double dt_max) {
   if (!finite)
     throw std::runtime_error("non-finite particle state at t = " + std::to_string(t_) + " s (step " +
                              std::to_string(steps_) + ")");
-  if (!(dt > 0.0) || (shortest < dt_max && shortest < 1e-14)) throw std::runtime_error("time step collapsed to " + std::to_string(dt) + " s");
+  if (!(dt > 0.0) || (shortest < dt_max && shortest < 1e-14)) throw std::runtime_error(shortestStepCulprit(r, shortest));
   return dt;
+}
+
+std::string Simulation::shortestStepCulprit(const Rates& r, double dt) const {
+  size_t k = 0;
+  for (size_t i = 1; i < P_.size() && i < r.dt.size(); ++i)
+    if (r.dt[i] < r.dt[k]) k = i;
+  const Material& m = materials_[P_.material[k]];
+  const double h = cfg_.variable_h ? P_.h[k] : cfg_.h;
+  const double a = r.dv[k].norm();
+  char msg[512];
+  std::snprintf(msg, sizeof msg,
+                "time step collapsed to %.3g s at t = %.6g s (step %ld): the shortest stable step is particle %u's "
+                "(%s%s, x = %.4g, %.4g, %.4g m; |v| = %.3g m/s, |a| = %.3g m/s^2, whose limit 0.25 sqrt(h / |a|) is "
+                "%.3g s; density %.3g of rho_0, pressure %.3g Pa)",
+                dt, t_, steps_, P_.id[k], P_.body[k] == kProjectile ? "projectile" : "target",
+                P_.fixed[k] ? ", wall" : "", P_.x[k].x(), P_.x[k].y(), P_.x[k].z(), P_.v[k].norm(), a,
+                a > 0.0 ? 0.25 * std::sqrt(h / a) : 0.0, P_.rho[k] / m.referenceDensity(), m.pressure(P_.rho[k]));
+  return msg;
 }
 
 void Simulation::runUntil(double t_end, bool progress) {

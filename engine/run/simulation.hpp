@@ -115,6 +115,8 @@ class Simulation {
   std::string scene_key_;      ///< canonical scene text, identifies a checkpoint's scene
 
   void settle();
+  /// What a collapsed step says: the particle with the shortest stable step and its state.
+  std::string shortestStepCulprit(const Rates& r, double dt) const;
   void recordEnergy(bool keep_cadence = false);
   /// The check of every end_time / 100: the crater so far and, with run.auto_end, the rule.
   void craterCheck();
