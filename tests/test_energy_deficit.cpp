@@ -52,15 +52,23 @@ TEST(EnergyDeficit, StoredElasticEnergyIsTheIntegralOfPressureOverDensitySquared
   EXPECT_NEAR(storedElasticEnergyPerMass(pc, rr, S), 2e12 / (4.0 * pc.elastic.G * rr), 1e-9);
 }
 
-TEST(EnergyDeficit, ObliqueImpactsDefaultToThePlainGradientInTheProjectile) {
-  // Vertical scenes keep their canonical text (and study point ids); an oblique one says
-  // "target"; an explicit true stays true.
+TEST(EnergyDeficit, ProjectilesFreeToMoveSidewaysDefaultToThePlainGradient) {
+  // A vertical r-z scene keeps its canonical text (and study point ids); an oblique one, and a
+  // vertical 3d one (quarter or full: docs/validation.md, the full hemisphere), say "target";
+  // an explicit true stays true.
   auto vertical = testutil::smallImpactScene(0.06, 0.005, 0.002);
+  vertical["geometry"] = "3d";
+  auto vertical_rz = vertical, quarter = vertical;
+  vertical_rz["geometry"] = "rz";
+  quarter["symmetry"] = {{"x", true}, {"y", true}};
   auto oblique = vertical;
   oblique["projectile"]["angle_deg"] = 45;
   auto oblique_all = oblique;
   oblique_all["numerics"] = {{"kernel_correction", true}};
-  EXPECT_EQ(parseScene(vertical).resolved()["numerics"]["kernel_correction"], true);
+  EXPECT_EQ(parseScene(vertical_rz).resolved()["numerics"]["kernel_correction"], true);
+  EXPECT_TRUE(parseScene(vertical_rz).correct_projectile);
+  EXPECT_EQ(parseScene(vertical).resolved()["numerics"]["kernel_correction"], "target");
+  EXPECT_EQ(parseScene(quarter).resolved()["numerics"]["kernel_correction"], "target");
   EXPECT_EQ(parseScene(oblique).resolved()["numerics"]["kernel_correction"], "target");
   EXPECT_EQ(parseScene(oblique_all).resolved()["numerics"]["kernel_correction"], true);
   EXPECT_FALSE(parseScene(oblique).correct_projectile);

@@ -50,11 +50,17 @@ void resolveScene(Scene& s) {
     throw SceneError("projectile.material = \"" + s.projectile.material +
                      "\" is a granular material; the projectile must be an elastic solid (a library entry of kind "
                      "\"elastic\", e.g. polycarbonate)");
-  // An oblique projectile's stress rate takes the plain gradient unless the scene says otherwise:
-  // with the corrected one, the sheared projectile gains energy from nowhere (measured at h =
-  // r_p and h = r_p / 2; docs/validation.md, oblique impact). Vertical impacts keep the model's
-  // default (docs/model.md 1); none of theirs has shown it.
-  if (!s.correct_projectile_given) s.correct_projectile = !(s.projectile.present && s.projectile.angle_deg != 90.0);
+  // A projectile free to move sideways takes the plain gradient in its stress rate unless the
+  // scene says otherwise: with the corrected one it gains energy from nowhere. Oblique: the
+  // sheared projectile (measured at h = r_p and h = r_p / 2; docs/validation.md, oblique
+  // impact). Vertical, in 3d: its sideways motion grows from round-off by e every 0.3-0.7 ms
+  // until, by 10 ms, it has more kinetic energy than the impact brought (the full hemisphere at
+  // h = 0.387 cm; docs/validation.md, the 3d swirl). A 3d quarter holds it on the axis, but it
+  // takes the same default as the full target, so that the two stay the same scene. r-z keeps
+  // the model's default (docs/model.md 1): its axis holds the projectile.
+  if (!s.correct_projectile_given)
+    s.correct_projectile =
+        !(s.projectile.present && (s.projectile.angle_deg != 90.0 || s.geometry != Geometry::RZ));
   if (s.target.radius_auto) {
     const CraterPrediction crater = predictCrater(s);
     if (!crater.known) throw SceneError("target.radius = \"auto\": no crater prediction (" + crater.why_unknown + ")");
