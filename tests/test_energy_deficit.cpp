@@ -9,6 +9,7 @@
 #include <string>
 
 #include "measure/energy.hpp"
+#include "run/simulation.hpp"
 #include "materials/material_library.hpp"
 #include "sweep_test_support.hpp"
 #include "test_support.hpp"
@@ -130,4 +131,30 @@ TEST(EnergyDeficit, AnImpactThatCreatesEnergyIsFlaggedAndASoundOneIsNot) {
   EXPECT_NE(line.find(oblique_id), std::string::npos) << line;
   EXPECT_EQ(line.find(vertical_id), std::string::npos) << line;
   std::filesystem::remove_all(dir);
+}
+
+// A vertical impact into a full 3d target (no mirror plane to hold the projectile on the axis)
+// with the default numerics: the projectile's sideways motion, seeded by round-off and the
+// lattice, dies away. With the corrected gradient in the projectile it persisted here (h = r_p:
+// 0.14 of its 1.5 ms value at 10 ms) and at h = 0.387 cm grew by e every 0.3-0.7 ms to more
+// than the impact's energy by 10 ms (docs/validation.md, the full hemisphere).
+TEST(EnergyDeficit, AVerticalProjectileInAFull3dTargetDoesNotDriftSideways) {
+  auto j = testutil::smallImpactScene(0.06, 0.005, 0.01);
+  j["geometry"] = "3d";
+  Simulation sim(parseScene(j));
+  sim.prepareTarget();
+  sim.strike();
+  auto sideways = [&] {
+    const Particles& P = sim.particles();
+    double e = 0.0;
+    for (size_t i = 0; i < P.size(); ++i)
+      if (P.body[i] == kProjectile) e += 0.5 * P.mass[i] * (P.v[i].x() * P.v[i].x() + P.v[i].y() * P.v[i].y());
+    return e;
+  };
+  sim.runUntil(0.0015, false);
+  const double early = sideways();
+  sim.runUntil(0.01, false);
+  const double late = sideways();
+  std::printf("the projectile's sideways kinetic energy: %.3g J at 1.5 ms, %.3g J at 10 ms\n", early, late);
+  EXPECT_LT(late, 0.02 * early);
 }
