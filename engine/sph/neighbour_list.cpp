@@ -133,6 +133,11 @@ void RateEvaluator::rebuild(const Particles& P) {
 #pragma omp parallel for schedule(dynamic, 64)
   for (size_t r = 0; r < real_slots_.size(); ++r) {
     const uint32_t ki = real_slots_[r];
+    auto& L = lists[r];
+    if (cfg_.variable_h) {  // its own search, class by class
+      addVariableCandidates(ki, pos, slot_of, L);
+      continue;
+    }
     const Vec3& xi = pos[packed_src_[ki]];
     // The cell of ki: find it from the grid (cellStart is monotone, so binary search).
     size_t lo = 0, hi = grid_.cellCount();
@@ -141,11 +146,6 @@ void RateEvaluator::rebuild(const Particles& P) {
       if (grid_.cellStart(mid) <= ki) lo = mid; else hi = mid;
     }
     while (grid_.cellStart(lo + 1) <= ki) ++lo;
-    auto& L = lists[r];
-    if (cfg_.variable_h) {
-      addVariableCandidates(ki, pos, slot_of, L);
-      continue;
-    }
     CellGrid::Ranges ranges;
     const int nr = grid_.neighbourRanges(lo, ranges);
     for (int q = 0; q < nr; ++q)
