@@ -202,15 +202,21 @@ TEST(CraterPlan, GradedCostCountsCoarseParticlesAtTheirLongerSteps) {
   Particles P;
   buildTarget(s, s.targetMaterial(), P);
   buildProjectile(s, s.projectileMaterial(), P);
+  // A wall particle steps at its pairs with the sand beside it (RateEvaluator::wallStepH):
+  // the outermost moving ring's h.
+  double outer = -1.0, beside_wall = 0.0;
+  for (size_t i = 0; i < P.size(); ++i)
+    if (P.body[i] == kTarget && !P.fixed[i] && P.x[i].norm() > outer) outer = P.x[i].norm(), beside_wall = P.h[i];
   double stepped = 0.0;
   for (size_t i = 0; i < P.size(); ++i) {
-    const double x = std::log2(P.h[i] / s.h), n = std::floor(x);
+    const double h_step = P.fixed[i] ? 0.5 * (P.h[i] + beside_wall) : P.h[i];
+    const double x = std::log2(h_step / s.h), n = std::floor(x);
     stepped += std::exp2(-n) * (1.0 - 0.5 * (x - n));
   }
   const auto plan = planScene(s);
   const auto& cost = plan["cost"];
   EXPECT_NEAR(cost["particles_per_fine_step"].get<double>(), stepped, 1e-9 * stepped);
-  EXPECT_LT(stepped, 0.85 * double(P.size()));  // the coarse shells save 19% here, the wall is a third
+  EXPECT_LT(stepped, 0.85 * double(P.size()));  // the coarse shells and the wall's longer steps save
   EXPECT_NEAR(cost["wall_s_at_most"].get<double>(),
               cost["end_time_s"].get<double>() / cost["time_step_s"].get<double>() * stepped *
                   cost["seconds_per_particle_step"].get<double>(),

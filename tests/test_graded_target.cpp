@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 #include "scene/graded_lattice.hpp"
@@ -341,6 +343,41 @@ void expectQuickGradedImpact(nlohmann::json j, const char* label) {
 
 TEST(GradedTarget, AQuickImpactKeepsItsEnergyAndIsThreadIndependentAndResumes) {
   expectQuickGradedImpact(gradedImpact(0.002), "graded_rz");
+}
+
+// A wall particle's rates come from its moving neighbours alone (a wall pair has no relative
+// velocity), so its step follows those pairs' h_ab, not its own fine h (RateEvaluator::
+// wallStepH): beside sand of 4 h, at its own h the wall stepped at a quarter of the sand's
+// step, the fine zone's rate. At rest, with the signal speeds alike, h_ab >= h_sand / 2 puts the
+// wall's step at half the sand's or more, and at no more than the sand's.
+TEST(GradedTarget, TheWallStepsWithTheSandBesideItNotWithTheFineZone) {
+  auto j = testutil::smallImpactScene(0.08, 0.0025, 0.001);
+  j["geometry"] = "rz";
+  j["resolution"]["graded_radius"] = 0.015;
+  j["resolution"]["h_far"] = 0.01;
+  j["resolution"]["grading_ratio"] = 1.3;
+  const Scene s = parseScene(j);
+  Particles P;
+  buildTarget(s, s.targetMaterial(), P);
+  RateEvaluator ev(solverConfigFor(s, s.targetMaterial()), {s.targetMaterial()});
+  Rates r;
+  ev.evaluate(P, r);
+  std::vector<double> ratios;
+  for (size_t i = 0; i < P.size(); ++i) {
+    if (!P.fixed[i]) continue;
+    double sand = std::numeric_limits<double>::infinity(), h_sand = 0.0;
+    ev.forEachNeighbour(i, [&](size_t k) {
+      if (!P.fixed[k] && r.dt[k] < sand) sand = r.dt[k], h_sand = P.h[k];
+    });
+    ASSERT_TRUE(std::isfinite(sand)) << "wall particle " << i << " has moving neighbours";
+    ASSERT_LT(P.h[i], h_sand) << "the wall is finer than the sand beside it";
+    ratios.push_back(r.dt[i] / sand);
+  }
+  std::sort(ratios.begin(), ratios.end());
+  std::printf("wall: %zu particles, step / the sand's beside it: %.3f to %.3f, median %.3f\n", ratios.size(),
+              ratios.front(), ratios.back(), ratios[ratios.size() / 2]);
+  EXPECT_GE(ratios.front(), 0.5);
+  EXPECT_LE(ratios.back(), 1.0);
 }
 
 TEST(GradedTarget, AGraded3dQuarterStaysQuiet) { testutil::expectQuiet(gradedImpact3dQuarter(0.05), "graded 3d quarter"); }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "scene/graded_lattice.hpp"
 #include "scene/graded_lattice_3d.hpp"
@@ -45,27 +46,40 @@ long rowCount(const LatticeAxis& ax, Pred pred) {
 /// Courant step (docs/model.md 1) is r = spacing / h fine steps, and the step bins round both
 /// down to powers of two (block_integrator.cpp). Where the fine step falls within its bin is
 /// not known before the run: averaged over it, a particle with r = 2^(n + f) (0 <= f < 1)
-/// takes 2^-n (1 - f / 2) of the fine steps. So r = 1 counts 1, r = 2 counts 1/2, and a wall
-/// layer a hair finer than h about 1. The sound speed is the floor's for all (the bound).
+/// takes 2^-n (1 - f / 2) of the fine steps. So r = 1 counts 1, r = 2 counts 1/2. The sound
+/// speed is the floor's for all (the bound).
 double stepShare(double spacing, double h) {
   const double x = std::log2(spacing / h), n = std::floor(x);
   return std::exp2(-n) * (1.0 - 0.5 * (x - n));
 }
 
 /// A graded target's points, wall points and step-weighted points, from the points themselves.
+/// A wall point steps at its pairs with the moving sand, h_ab (RateEvaluator::wallStepH): taken
+/// here with the outermost moving shell, the sand beside the wall.
 void countGradedTarget(const Scene& s, ParticleCount& c) {
   TargetSpec T = s.target;
   T.shell = wallThickness(s);
-  auto add = [&](const Placement& p, double spacing) {
-    c.target += p.inside;
-    c.wall += p.inside && p.fixed;
-    if (p.inside) c.stepped += stepShare(spacing, s.h);
+  struct Point {
+    Placement p;
+    double spacing, distance;
   };
+  std::vector<Point> pts;
   if (s.geometry != Geometry::RZ) {
-    for (const GradedPoint3d& g : gradedPoints3d(s, T.radius, T.shell)) add(classify(T, g.x, g.y, g.z), g.spacing);
-    return;
+    for (const GradedPoint3d& g : gradedPoints3d(s, T.radius, T.shell))
+      pts.push_back({classify(T, g.x, g.y, g.z), g.spacing, std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z)});
+  } else {
+    for (const GradedPoint& g : gradedPoints(s, T.radius, T.shell))
+      pts.push_back({classify(T, g.r, 0.0, g.z), g.spacing, std::hypot(g.r, g.z)});
   }
-  for (const GradedPoint& g : gradedPoints(s, T.radius, T.shell)) add(classify(T, g.r, 0.0, g.z), g.spacing);
+  double outer = -1.0, beside_wall = s.h;
+  for (const Point& q : pts)
+    if (q.p.inside && !q.p.fixed && q.distance > outer) outer = q.distance, beside_wall = q.spacing;
+  for (const Point& q : pts) {
+    if (!q.p.inside) continue;
+    c.target += 1;
+    c.wall += q.p.fixed;
+    c.stepped += stepShare(q.p.fixed ? 0.5 * (q.spacing + beside_wall) : q.spacing, s.h);
+  }
 }
 
 /// The target's points and wall points, row by row.

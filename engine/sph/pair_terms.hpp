@@ -38,6 +38,9 @@ struct PairSums {
   double M[6] = {0, 0, 0, 0, 0, 0};                   ///< sum V_j gradW (x) (x_j - x_i): xx yy zz xy xz yz
   double ax = 0, ay = 0, az = 0, du = 0, du_visc = 0, mu_max = 0, gr = 0;
   double cs_max = 0;  ///< the fastest signal speed among the neighbours
+  /// The length of the Courant step (stableStep): 0 for the particle's own h; a fixed particle
+  /// of a variable-h target takes its pairs' with moving neighbours (RateEvaluator::wallStepH).
+  double step_h = 0;
   int count = 0;
 };
 

@@ -173,7 +173,8 @@ void RateEvaluator::pairLoop(const Particles& P, Rates& out, const std::vector<u
     const double ri = 1.0 / inv_ri;  // r-z: the regularised radius of i (as the weights see it)
     LaneSums lanes;
     for (size_t q0 = 0; q0 < nb.padded(); q0 += kLanes) addPairs<RZ, VarH, Tensionless>(a, nb, q0, k, inv_ri, ri, lanes);
-    const PairSums s = lanes.total(int(nb.size()));
+    PairSums s = lanes.total(int(nb.size()));
+    if (VarH && P.fixed[i]) s.step_h = wallStepH(P, a, nb);
     neighbours_[i] = s.count;
     out.dt[i] = finishParticle<RZ>(P, i, a, s, out);
     return out.dt[i];
@@ -248,7 +249,25 @@ double RateEvaluator::finishParticle(const Particles& P, size_t i, const Neighbo
   if (cfg_.damping_rate > 0.0) acc -= cfg_.damping_rate * P.v[i];
   if (P.fixed[i]) acc.setZero();
   out.dv[i] = acc;
-  return stableStep(P, i, div, s.mu_max, s.cs_max, acc);
+  return stableStep(P, i, div, s.mu_max, s.cs_max, acc, s.step_h);
+}
+
+double RateEvaluator::wallStepH(const Particles& P, const NeighbourData& a, const NeighbourSet& nb) const {
+  // A fixed particle's rates (density, stress, energy) come from its moving neighbours alone: a
+  // pair of wall particles has no relative velocity, so it adds exactly 0 to div v, the strain
+  // rate and the viscosity. Its step therefore follows the length of those pairs, h_ab (docs/
+  // model.md 1c), not its own h: the graded wall is two layers of spacing about h beside sand of
+  // h_far, and at its own h it stepped at the fine zone's rate (a quarter of a 3d quarter's
+  // particles). With no moving neighbour, its own h.
+  const size_t n = P.size();
+  double h_min = std::numeric_limits<double>::infinity();
+  for (size_t q = 0; q < nb.size(); ++q) {
+    const NeighbourData* b = nb.at(q)[0];
+    const uint32_t src = packed_src_[size_t(b - packed_.data())];
+    const uint32_t j = src < n ? src : ghosts_[src - n].src;  // a ghost is fixed as its source is
+    if (!P.fixed[j]) h_min = std::min(h_min, 0.5 * (a.h + b->h));
+  }
+  return std::isfinite(h_min) ? h_min : 0.0;
 }
 
 double RateEvaluator::viscosityFactorRate(const Particles& P, size_t i, double div) const {
@@ -285,12 +304,14 @@ Mat3 RateEvaluator::strainRateGradient(const Particles& P, size_t i, const Mat3&
 }
 
 double RateEvaluator::stableStep(const Particles& P, size_t i, double div, double mu_max, double cs_max,
-                                 const Vec3& acc) const {
+                                 const Vec3& acc, double step_h) const {
   // Courant with |div v|, viscosity, force (docs/model.md 1; Monaghan 1989). With individual
   // steps the signal speed is the fastest among the particle and its neighbours: a shock's
   // stiffened sand (c ~ 1 km/s at tens of MPa) sets the step of the quiet sand it is about to
   // reach, as the one global step (the minimum over all particles) does implicitly.
-  const double h = smoothingLength(P, i);  // a coarse particle of a graded target steps longer
+  // A coarse particle of a graded target steps longer; a fixed one as its pairs with moving
+  // neighbours (step_h, wallStepH).
+  const double h = step_h > 0.0 ? step_h : smoothingLength(P, i);
   const double cs = cfg_.neighbour_signal ? std::max(eos_.c_signal[i], cs_max) : eos_.c_signal[i];
   double dt_i = cfg_.cfl * h / (cs + h * std::abs(div));
   // Viscous limit (Monaghan 1989 terms) beside, not on top of, the Courant signal speed, so that

@@ -29,6 +29,7 @@ struct NeighbourData {
 };
 
 struct PairSums;
+class NeighbourSet;
 
 /// Per-particle quantities of the equation of state at the current density.
 struct EosState {
@@ -175,7 +176,12 @@ class RateEvaluator {
   /// d visc_factor / dt of particle i (the switch; 0 with the published scheme).
   double viscosityFactorRate(const Particles& P, size_t i, double div) const;
   Mat3 strainRateGradient(const Particles& P, size_t i, const Mat3& Ap, const double M[6], double hoop) const;
-  double stableStep(const Particles& P, size_t i, double div, double mu_max, double cs_max, const Vec3& acc) const;
+  /// The Courant, viscous and force limits of particle i's step; step_h > 0 replaces its h.
+  double stableStep(const Particles& P, size_t i, double div, double mu_max, double cs_max, const Vec3& acc,
+                    double step_h) const;
+  /// The step length of fixed particle a: the smallest h_ab of its pairs with moving
+  /// neighbours (0: it has none).
+  double wallStepH(const Particles& P, const NeighbourData& a, const NeighbourSet& nb) const;
   /// The list's search radius for particle i: kernel cut-off plus skin at h_ab with the
   /// largest h (every pair's reach, (support + skin) h_ab, is within it).
   double searchReach(double h_i) const;
