@@ -191,11 +191,7 @@ TEST(CraterPlan, ListsTheCheaperModelsOfTheSameSceneWithTheirParticleCounts) {
 // fine steps, the power-of-two bins' rounding averaged over where the fine step falls in its
 // bin; with global steps every particle at the fine step.
 TEST(CraterPlan, GradedCostCountsCoarseParticlesAtTheirLongerSteps) {
-  auto j = testutil::smallImpactScene(0.08, 0.0025, 0.001);
-  j["geometry"] = "rz";
-  j["resolution"]["graded_radius"] = 0.015;
-  j["resolution"]["h_far"] = 0.01;
-  j["resolution"]["grading_ratio"] = 1.3;
+  auto j = testutil::gradedRzScene();
   j["run"]["settle_time"] = 0.0;
   const Scene s = parseScene(j);
   ASSERT_TRUE(s.individual_steps);

@@ -351,11 +351,7 @@ TEST(GradedTarget, AQuickImpactKeepsItsEnergyAndIsThreadIndependentAndResumes) {
 // step, the fine zone's rate. At rest, with the signal speeds alike, h_ab >= h_sand / 2 puts the
 // wall's step at half the sand's or more, and at no more than the sand's.
 TEST(GradedTarget, TheWallStepsWithTheSandBesideItNotWithTheFineZone) {
-  auto j = testutil::smallImpactScene(0.08, 0.0025, 0.001);
-  j["geometry"] = "rz";
-  j["resolution"]["graded_radius"] = 0.015;
-  j["resolution"]["h_far"] = 0.01;
-  j["resolution"]["grading_ratio"] = 1.3;
+  auto j = testutil::gradedRzScene();
   const Scene s = parseScene(j);
   Particles P;
   buildTarget(s, s.targetMaterial(), P);

@@ -26,6 +26,17 @@ inline nlohmann::json smallImpactScene(double radius = 0.06, double h = 0.005, d
                                     {{"op", "replace"}, {"path", "/run/end_time"}, {"value", end_time}}}));
 }
 
+/// An 8 cm rz target at h = 2.5 mm graded beyond 1.5 cm by 1.3 per shell to 1 cm (4 h): a
+/// wall two layers of about h beside sand of 4 h.
+inline nlohmann::json gradedRzScene() {
+  auto j = smallImpactScene(0.08, 0.0025, 0.001);
+  j["geometry"] = "rz";
+  j["resolution"]["graded_radius"] = 0.015;
+  j["resolution"]["h_far"] = 0.01;
+  j["resolution"]["grading_ratio"] = 1.3;
+  return j;
+}
+
 }  // namespace crater::testutil
 
 #include "sph/particles.hpp"
