@@ -7,7 +7,7 @@ how many, the share of them at p = 0 (density at or below rho_0, where P(rho) = 
 Drucker-Prager strength f p is 0, docs/model.md 2-3), their share of the flowing kinetic energy,
 the share of the others at the yield surface, and the median density change of the flowing sand.
 Then the run's energy budget as shares of the potential energy released (result.json `energy`):
-viscous heat, deviatoric work, the floor's take. Recorded in docs/validation.md, column collapse.
+viscous heat, deviatoric work, the floor's take. Recorded in docs/convergence.md, column collapse.
 Usage: /usr/bin/python3 bench/column_flow_state.py RUN_DIR [RUN_DIR ...]
 """
 import glob

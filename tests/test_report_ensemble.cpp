@@ -90,6 +90,21 @@ TEST(ReportEnsemble, PoolsTheMembersOfEachPoint) {
   EXPECT_NE(r[0][column("point")].find("rz"), std::string::npos) << r[0][column("point")];
 }
 
+TEST(ReportEnsemble, TwoSchemesAtOneResolutionAreLabelledApart) {
+  // A convergence study's blocks: the published scheme and the switch at one h. Each row names
+  // the schemes beyond the paper's that its scene chose; the published one names none.
+  std::vector<PointData> pts = {member("a0", "a0", 0, "rz", 5.0, 10), member("b0", "b0", 0, "rz", 6.0, 10)};
+  pts[1].scene["viscosity"] = {{"scheme", "morris_monaghan"}};
+  pts[1].scene["numerics"] = {{"continuity", "mass"}, {"contact", "tensionless"}};
+  const auto r = rows(pts);
+  ASSERT_EQ(r.size(), 2u);
+  const std::string a = r[0][column("point")], b = r[1][column("point")];
+  EXPECT_EQ(a.find("morris"), std::string::npos) << a;
+  EXPECT_NE(b.find(", morris_monaghan"), std::string::npos) << b;
+  EXPECT_NE(b.find(", mass continuity"), std::string::npos) << b;
+  EXPECT_NE(b.find(", tensionless"), std::string::npos) << b;
+}
+
 TEST(ReportEnsemble, FigureDataHoldsEveryMember) {
   const std::vector<PointData> pts = {member("a0", "a0", 0, "rz", 4.0, 10), member("b0", "b0", 0, "3d", 5.0, 100),
                                       member("a1", "a0", 1, "rz", 6.0, 20)};

@@ -163,7 +163,7 @@ TEST(SlipFloor, SandSlidesOnItWithoutFriction) {
 // The fixed floor is a rough base: its friction is the sand's, whatever h. A 3 cm layer sliding
 // at 0.5 m/s on it decelerates at mu g with mu the Drucker-Prager f of quartz (0.63) plus the
 // viscosity's share: measured 0.69 / 0.67 / 0.68 over 30 ms at h = 0.516 / 0.258 / 0.129 cm
-// (docs/validation.md, column collapse). So the columns' runouts do not move with h through it.
+// (docs/convergence.md, column collapse). So the columns' runouts do not move with h through it.
 TEST(SlipFloor, TheFixedFloorBrakesWithTheSandsFrictionAtEveryH) {
   const double f = testutil::quartz().dp.f;
   double mu[2];

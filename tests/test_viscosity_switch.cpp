@@ -81,6 +81,44 @@ TEST(ViscositySwitch, CompressionRaisesTheFactorAndRestLetsItDecay) {
   }
 }
 
+TEST(ViscositySwitch, BalsaraLimiterLeavesCompressionAndCutsTheSourceInShear) {
+  // "morris_monaghan_balsara": the source max(-div v, 0) (1 - f) times xi = |div| / (|div| +
+  // |curl| + 1e-4 c / h). Uniform compression has no curl: xi is |div| / (|div| + 1e-4 c / h).
+  // Add a rigid rotation of rate Omega = 10 eps about z: div v is unchanged, |curl| = 2 Omega
+  // (times the plain gradient's scale, the measured div over -3 eps), and xi falls to ~0.13.
+  const Material sand = testutil::quartz();
+  SolverConfig plain = switchConfig(), limited = switchConfig();
+  limited.balsara_limiter = true;
+  const double c = sand.granular.bulk_sound_speed(kP0, sand.granular.density(kP0));
+  const double floor_rate = 1e-4 * c / kH;
+  for (const double omega : {0.0, 10.0 * kEps}) {
+    Particles P = compressedBlock(sand, kEps, 0.1);
+    const Vec3 centre = Vec3::Constant(0.5 * 12 * kH);
+    for (size_t i = 0; i < P.size(); ++i) {
+      const Vec3 d = P.x[i] - centre;
+      P.v[i] += omega * Vec3(-d.y(), d.x(), 0.0);  // Omega z x d
+    }
+    RateEvaluator ev_plain(plain, {sand}), ev_lim(limited, {sand});
+    Rates a, b;
+    ev_plain.evaluate(P, a);
+    ev_lim.evaluate(P, b);
+    int n = 0;
+    for (size_t i = 0; i < P.size(); ++i) {
+      if (!interior(P.x[i])) continue;
+      ++n;
+      const double div = -a.drho[i] / P.rho[i];
+      const double curl = 2.0 * omega * div / (-3.0 * kEps);
+      const double xi = std::abs(div) / (std::abs(div) + curl + floor_rate);
+      ASSERT_GT(a.dvisc_factor[i], 0.0);
+      EXPECT_NEAR(b.dvisc_factor[i] / a.dvisc_factor[i], xi, (omega == 0.0 ? 1e-9 : 0.03) * xi) << "particle " << i;
+      if (omega > 0.0) {
+        EXPECT_LT(b.dvisc_factor[i], 0.2 * a.dvisc_factor[i]);
+      }
+    }
+    EXPECT_GT(n, 300);
+  }
+}
+
 TEST(ViscositySwitch, PairViscosityScalesWithTheMeanFactorOnly) {
   // Under compression every pair approaches: the viscous heat with f = 0.3 everywhere is 0.3 of
   // the published scheme's, particle by particle, and the published scheme ignores the field.

@@ -1,6 +1,6 @@
 #pragma once
 /// @file column_collapse.hpp
-/// @brief The granular column collapse (docs/validation.md, column collapse): a sand column of
+/// @brief The granular column collapse (docs/convergence.md, column collapse): a sand column of
 /// radius R0 and height H0 released on a rigid floor, no projectile. Its deposit's runout
 /// (R_final - R0) / R0 and final height H_final / R0, the time it takes to come to rest, and the
 /// energy error over the potential energy the collapse released.

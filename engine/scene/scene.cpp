@@ -69,7 +69,7 @@ nlohmann::json Scene::resolved() const {
   j["gravity"] = gravity;
   j["viscosity"] = {{"alpha", alpha}, {"beta", beta}};
   if (viscosity_switch) {  // only where chosen: the published scenes keep their ids
-    j["viscosity"]["scheme"] = "morris_monaghan";
+    j["viscosity"]["scheme"] = balsara_limiter ? "morris_monaghan_balsara" : "morris_monaghan";
     j["viscosity"]["alpha_min"] = alpha_min;
     j["viscosity"]["decay"] = switch_decay;
   }

@@ -105,7 +105,7 @@ struct Scene {
   bool graded() const { return graded_radius > 0.0; }
   /// resolution.projectile_h: the projectile's lattice spacing and smoothing length, from h / 2
   /// to h (docs/model.md 1c): its rings finer than the sand's, to measure what the projectile's
-  /// resolution does to the crater (docs/validation.md, convergence with h). 0: h.
+  /// resolution does to the crater (docs/convergence.md). 0: h.
   double projectile_h = 0.0;
   double projectileSpacing() const { return projectile_h > 0.0 ? projectile_h : h; }
   /// Particles of more than one smoothing length: the solver's variable-h path.
@@ -116,6 +116,10 @@ struct Scene {
   /// "morris_monaghan" (the switch of docs/model.md 1b: alpha and beta are the maxima, each
   /// particle's share falls to alpha_min / alpha away from compression at the rate `decay`).
   bool viscosity_switch = false;
+  /// "morris_monaghan_balsara": the same switch whose compression source is limited by the
+  /// Balsara (1995) factor |div v| / (|div v| + |curl v| + 1e-4 c / h), so that shear does not
+  /// raise it (docs/model.md 1b).
+  bool balsara_limiter = false;
   double alpha_min = 0.1, switch_decay = 0.2;
   bool kernel_correction = true;
   /// numerics.kernel_correction = "target": the corrected gradient in the sand's stress rate

@@ -197,7 +197,10 @@ Scene readScene(const nlohmann::json& j) {
     auto v = root.object("viscosity");
     s.alpha = v.number("alpha", 1.0, 0.0, 10.0);
     s.beta = v.number("beta", 2.0, 0.0, 10.0);
-    s.viscosity_switch = v.choice("scheme", "published", {"published", "morris_monaghan"}) == "morris_monaghan";
+    const std::string scheme =
+        v.choice("scheme", "published", {"published", "morris_monaghan", "morris_monaghan_balsara"});
+    s.viscosity_switch = scheme != "published";
+    s.balsara_limiter = scheme == "morris_monaghan_balsara";
     s.alpha_min = v.number("alpha_min", 0.1, 0.0, 10.0);
     s.switch_decay = v.number("decay", 0.2, 0.01, 1.0);
     if (s.alpha_min > s.alpha)

@@ -180,6 +180,7 @@ SolverConfig solverConfigFor(const Scene& s, const Material& target) {
   c.alpha = s.alpha;
   c.beta = s.beta;
   c.viscosity_switch = s.viscosity_switch && s.alpha > 0.0;
+  c.balsara_limiter = c.viscosity_switch && s.balsara_limiter;
   c.visc_factor_min = s.alpha > 0.0 ? s.alpha_min / s.alpha : 1.0;
   c.switch_decay = s.switch_decay;
   c.cfl = s.run.cfl;

@@ -236,7 +236,7 @@ double RateEvaluator::finishParticle(const Particles& P, size_t i, const Neighbo
   // Its viscous and deviatoric parts, for the energy partition (diagnostics only).
   out.du_viscous[i] = s.du_visc;
   out.du_deviatoric[i] = sB / (rho * rho) + (RZ ? S(1, 1) / rho * hoop * hoop_scale : 0.0);
-  out.dvisc_factor[i] = viscosityFactorRate(P, i, div);
+  out.dvisc_factor[i] = viscosityFactorRate(P, i, Ap);
 
   Vec3 acc(s.ax, s.ay, s.az);
   // r-z hoop term -sigma_tt / (rho r), scaled by the same discrete grad(eta) / rho that the T_i
@@ -270,7 +270,7 @@ double RateEvaluator::wallStepH(const Particles& P, const NeighbourData& a, cons
   return std::isfinite(h_min) ? h_min : 0.0;
 }
 
-double RateEvaluator::viscosityFactorRate(const Particles& P, size_t i, double div) const {
+double RateEvaluator::viscosityFactorRate(const Particles& P, size_t i, const Mat3& gradv) const {
   // Morris & Monaghan (1997), docs/model.md 1b: compression (div v < 0) drives the factor up to
   // 1 within a few steps of a shock's arrival; elsewhere it decays to f_min over a few smoothing
   // lengths of travel at the signal speed (the floored bulk c in the sand, the P-wave speed in
@@ -279,8 +279,17 @@ double RateEvaluator::viscosityFactorRate(const Particles& P, size_t i, double d
   // feeds the ringing (energy error 11x the impact energy by 10 ms, docs/validation.md).
   if (!cfg_.viscosity_switch || P.body[i] == kProjectile) return 0.0;
   const double f = P.visc_factor[i];
-  const double source = std::max(-div, 0.0) * (1.0 - f);
-  return source - (f - cfg_.visc_factor_min) * cfg_.switch_decay * eos_.c_signal[i] / smoothingLength(P, i);
+  const double div = gradv.trace();
+  const double h = smoothingLength(P, i);
+  double source = std::max(-div, 0.0) * (1.0 - f);
+  if (cfg_.balsara_limiter) {
+    // Balsara (1995): the share of compression in the velocity gradient, ~1 in a shock, ~0 in a
+    // shear flow whose div v is noise; 1e-4 c / h keeps it finite at rest. In rz only the
+    // theta component d_z v_r - d_r v_z is left (gradv has no theta derivatives).
+    const Vec3 curl(gradv(2, 1) - gradv(1, 2), gradv(0, 2) - gradv(2, 0), gradv(1, 0) - gradv(0, 1));
+    source *= std::abs(div) / (std::abs(div) + curl.norm() + 1e-4 * eos_.c_signal[i] / h);
+  }
+  return source - (f - cfg_.visc_factor_min) * cfg_.switch_decay * eos_.c_signal[i] / h;
 }
 
 Mat3 RateEvaluator::strainRateGradient(const Particles& P, size_t i, const Mat3& Ap, const double M[6],

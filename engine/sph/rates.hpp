@@ -174,7 +174,8 @@ class RateEvaluator {
   double finishParticle(const Particles& P, size_t i, const NeighbourData& a, const PairSums& s,
                         Rates& out) const;
   /// d visc_factor / dt of particle i (the switch; 0 with the published scheme).
-  double viscosityFactorRate(const Particles& P, size_t i, double div) const;
+  /// gradv: the plain velocity gradient d_b v^a (with the hoop rate), for the Balsara factor.
+  double viscosityFactorRate(const Particles& P, size_t i, const Mat3& gradv) const;
   Mat3 strainRateGradient(const Particles& P, size_t i, const Mat3& Ap, const double M[6], double hoop) const;
   /// The Courant, viscous and force limits of particle i's step; step_h > 0 replaces its h.
   double stableStep(const Particles& P, size_t i, double div, double mu_max, double cs_max, const Vec3& acc,

@@ -29,6 +29,9 @@ struct SolverConfig {
   /// alpha_i = f_i alpha, beta_i = f_i beta, with Particles::visc_factor f_i evolving as
   /// df/dt = max(-div v, 0) (1 - f) - (f - f_min) decay c / h. false: the published scheme.
   bool viscosity_switch = false;
+  /// The switch's source times the Balsara (1995) factor xi = |div v| / (|div v| + |curl v| +
+  /// 1e-4 c / h) (docs/model.md 1b): compression in a shear flow raises it less.
+  bool balsara_limiter = false;
   /// A pair of two bodies (projectile and sand) whose summed stress pulls them together along
   /// the pair line exerts no stress force (docs/model.md 1d); false: every pair alike (the paper's).
   bool tensionless_contact = false;

@@ -121,7 +121,18 @@ std::string runLabel(const PointData& p) {
   // A released column has no projectile ("projectile": null): it is named by its sand alone.
   const json& proj = p.scene.contains("projectile") ? p.scene["projectile"] : json();
   const std::string what = proj.is_object() ? " " + fmt(proj.value("speed", NAN)) + " m/s" : " column";
-  return materialOf(p) + what + ", " + geometryOf(p) + ", h " + fmt(100 * p.scene["resolution"]["h"].get<double>()) + " cm";
+  std::string label =
+      materialOf(p) + what + ", " + geometryOf(p) + ", h " + fmt(100 * p.scene["resolution"]["h"].get<double>()) + " cm";
+  // The numerical schemes beyond the paper's, where chosen: two points of one h apart by scheme
+  // (a convergence study's blocks) would otherwise read alike.
+  const json& sc = p.scene;
+  if (sc.contains("viscosity") && sc["viscosity"].value("scheme", "published") != "published")
+    label += ", " + sc["viscosity"]["scheme"].get<std::string>();
+  if (sc.contains("numerics")) {
+    if (sc["numerics"].value("continuity", "published") == "mass") label += ", mass continuity";
+    if (sc["numerics"].value("contact", "bonded") == "tensionless") label += ", tensionless";
+  }
+  return label;
 }
 
 std::string fmt(double v, const char* f) {
