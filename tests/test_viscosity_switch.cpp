@@ -1,5 +1,6 @@
 // Unit: the Morris & Monaghan (1997) viscosity switch (docs/model.md 1b). Its factor f = alpha_i /
-// alpha rises under compression and decays at rest at the stated rates; the pair viscosity
+// alpha rises under compression and decays at rest at the stated rates; its Balsara limiter
+// leaves uniform compression's source and cuts it in a rotating flow; the pair viscosity
 // scales with the pair's mean factor and nothing else; a collision with the switch on still
 // conserves momentum to round-off; the published scheme leaves the factor at 1; a run with the
 // switch is bit-identical for 1 and 2 threads and on resume, the factor included.
