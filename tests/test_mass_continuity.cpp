@@ -42,10 +42,7 @@ Particles looseBlock(double spread) {
 std::vector<double> densityRates(const Particles& P, bool mass) {
   SolverConfig cfg = testutil::plainConfig(kH);
   cfg.mass_continuity = mass;
-  RateEvaluator ev(cfg, {testutil::quartz()});
-  Rates r;
-  ev.evaluate(P, r);
-  return r.drho;
+  return testutil::quartzDensityRates(P, cfg);
 }
 
 /// sum_j m_j W_ij with the particles moved by dt along their velocities.

@@ -118,4 +118,12 @@ inline SolverConfig plainConfig(double h, double gravity = 0.0) {
   return c;
 }
 
+/// The density rates of a quartz block's particles with the solver configuration cfg.
+inline std::vector<double> quartzDensityRates(const Particles& P, const SolverConfig& cfg) {
+  RateEvaluator ev(cfg, {quartz()});
+  Rates r;
+  ev.evaluate(P, r);
+  return r.drho;
+}
+
 }  // namespace crater::testutil

@@ -80,6 +80,7 @@ nlohmann::json Scene::resolved() const {
   j["numerics"]["time_steps"] = individual_steps ? "individual" : "global";
   if (tensionless_contact) j["numerics"]["contact"] = "tensionless";  // only where chosen: ids stay
   if (mass_continuity) j["numerics"]["continuity"] = "mass";
+  if (corrected_continuity) j["numerics"]["continuity"] = "corrected";
   nlohmann::json r = {{"end_time", run.end_time}, {"cfl", run.cfl}, {"energy_interval", run.energy_interval},
                       {"snapshots", run.snapshots}, {"auto_end", run.auto_end},
                       {"allow_small_target", run.allow_small_target},

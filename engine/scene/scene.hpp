@@ -136,8 +136,10 @@ struct Scene {
   /// other) or "tensionless" (such a pair exerts no stress force while it pulls, docs/model.md 1d).
   bool tensionless_contact = false;
   /// numerics.continuity: "published" (d rho_i/dt = -rho_i sum_j (m_j/rho_j) (v_j - v_i) . grad W)
-  /// or "mass" (-sum_j m_j (v_j - v_i) . grad W, the rate of the summation density: docs/model.md 1e).
+  /// or "mass" (-sum_j m_j (v_j - v_i) . grad W, the rate of the summation density: docs/model.md 1e)
+  /// or "corrected" (-rho_i tr(L-corrected grad v), the stress rate's gradient: docs/model.md 1e).
   bool mass_continuity = false;
+  bool corrected_continuity = false;
   RunSpec run;
   DiagnosticsSpec diagnostics;
   MaterialLibrary library = MaterialLibrary::builtin();

@@ -103,7 +103,9 @@ void readNumerics(ObjectReader& root, Scene& s) {
   }
   s.individual_steps = n.choice("time_steps", "individual", {"global", "individual"}) == "individual";
   s.tensionless_contact = n.choice("contact", "bonded", {"bonded", "tensionless"}) == "tensionless";
-  s.mass_continuity = n.choice("continuity", "published", {"published", "mass"}) == "mass";
+  const std::string continuity = n.choice("continuity", "published", {"published", "mass", "corrected"});
+  s.mass_continuity = continuity == "mass";
+  s.corrected_continuity = continuity == "corrected";
   n.finish();
 }
 

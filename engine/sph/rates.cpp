@@ -209,8 +209,15 @@ double RateEvaluator::finishParticle(const Particles& P, size_t i, const Neighbo
   // summation density: a neighbour whose own density has fallen does not count for more volume,
   // so loose sand has no feedback that drives its densities through zero. rz: the ring weights
   // r_j / r_i are in B as in A, and the hoop rate -rho v_r / r stays.
-  out.drho[i] = cfg_.mass_continuity ? -(s.B[0][0] + s.B[1][1] + s.B[2][2]) - rho * hoop : -rho * div;
   const Mat3 gradv = strainRateGradient(P, i, Ap, s.M, hoop);
+  out.drho[i] = cfg_.mass_continuity ? -(s.B[0][0] + s.B[1][1] + s.B[2][2]) - rho * hoop : -rho * div;
+  // numerics.continuity = "corrected" (1e): the divergence of the corrected gradient, which is
+  // exact for a linear velocity field also where the kernel is truncated (a free surface, a thin
+  // sheet: there the plain one counts the velocity's change across the sheet only in part). rz:
+  // gradv carries the hoop rate v_r / r. Where the correction is off, or M is not well
+  // conditioned (wellConditioned: a stricter test than the stress rate's fallback, with which
+  // the a = 1 column went non-finite at 0.165 s at both h), the plain one.
+  if (cfg_.corrected_continuity && wellConditioned(s.M)) out.drho[i] = -rho * gradv.trace();
   const Mat3 eps = 0.5 * (gradv + gradv.transpose());
   const Mat3 Rot = 0.5 * (gradv - gradv.transpose());
   const Mat3& S = P.S[i];
@@ -290,6 +297,14 @@ double RateEvaluator::viscosityFactorRate(const Particles& P, size_t i, const Ma
     source *= std::abs(div) / (std::abs(div) + curl.norm() + 1e-4 * eos_.c_signal[i] / h);
   }
   return source - (f - cfg_.visc_factor_min) * cfg_.switch_decay * eos_.c_signal[i] / h;
+}
+
+bool RateEvaluator::wellConditioned(const double M[6]) const {
+  Mat3 Mm;
+  Mm << M[0], M[3], M[4], M[3], M[1], M[5], M[4], M[5], M[2];
+  if (cfg_.geometry == Geometry::RZ) Mm(1, 1) = 1.0;
+  const double scale = Mm.trace() / 3.0;
+  return Mm.determinant() > 0.1 * scale * scale * scale;
 }
 
 Mat3 RateEvaluator::strainRateGradient(const Particles& P, size_t i, const Mat3& Ap, const double M[6],

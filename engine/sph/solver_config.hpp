@@ -38,6 +38,9 @@ struct SolverConfig {
   /// The density rate from the neighbours' masses, -sum_j m_j (v_j - v_i) . grad W (docs/model.md
   /// 1e), instead of the paper's volumes times rho_i; false: the paper's.
   bool mass_continuity = false;
+  /// The density rate from the kernel-corrected velocity gradient of the stress rate, -rho_i
+  /// tr(grad v) (docs/model.md 1e), where that correction is on; false: the plain gradient.
+  bool corrected_continuity = false;
   double visc_factor_min = 0.1;     ///< f_min = alpha_min / alpha
   double switch_decay = 0.2;        ///< the decay constant (l of tau = h / (l c))
   double cfl = 0.5;

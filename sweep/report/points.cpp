@@ -130,6 +130,7 @@ std::string runLabel(const PointData& p) {
     label += ", " + sc["viscosity"]["scheme"].get<std::string>();
   if (sc.contains("numerics")) {
     if (sc["numerics"].value("continuity", "published") == "mass") label += ", mass continuity";
+    if (sc["numerics"].value("continuity", "published") == "corrected") label += ", corrected continuity";
     if (sc["numerics"].value("contact", "bonded") == "tensionless") label += ", tensionless";
   }
   return label;

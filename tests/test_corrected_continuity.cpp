@@ -1,0 +1,66 @@
+// Numerics: the corrected continuity (`numerics.continuity = "corrected"`, docs/model.md 1e).
+// Its density rate is -rho tr(grad v) with the kernel-corrected gradient of the stress rate, so
+// a linear velocity field gives the exact rate -rho tr(G) at every particle, also at a free
+// surface, where the truncated kernel makes the paper's plain sum miss part of the velocity's
+// change across it. Inside, away from the faces, the two forms agree to the lattice's
+// discretisation. The scene field is canonical only where chosen.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scene/scene.hpp"
+#include "sph/rates.hpp"
+#include "test_support.hpp"
+
+using namespace crater;
+
+namespace {
+constexpr double kH = 0.002;
+
+/// A 7^3 block of quartz at rho_0 with free faces on every side, in the linear field v = G x.
+Particles slab(const Mat3& G) {
+  Particles P;
+  testutil::addBlock(P, 7, 7, 7, kH, Vec3::Zero(), testutil::quartz().granular.rho0(), Vec3::Zero(), 0, kTarget);
+  for (size_t i = 0; i < P.size(); ++i) P.v[i] = G * P.x[i];
+  return P;
+}
+
+std::vector<double> densityRates(const Particles& P, bool corrected) {
+  SolverConfig cfg = testutil::plainConfig(kH);
+  cfg.corrected_continuity = corrected;
+  return testutil::quartzDensityRates(P, cfg);
+}
+}  // namespace
+
+TEST(CorrectedContinuity, ALinearFieldGivesTheExactRateAtTheFreeSurfaceToo) {
+  // A sheet thinning as it spreads, incompressible: d_x v_x = d_y v_y = 10 /s, d_z v_z = -20 /s,
+  // plus a shear; tr G = 0, so the exact density rate is 0 everywhere.
+  Mat3 G;
+  G << 10.0, 3.0, 0.0, 0.0, 10.0, 0.0, 5.0, 0.0, -20.0;
+  const Particles P = slab(G);
+  const std::vector<double> corrected = densityRates(P, true), plain = densityRates(P, false);
+  const double scale = P.rho[0] * 20.0;  // rho |d_z v_z|
+  double worst_corrected = 0.0, worst_plain = 0.0;
+  for (size_t i = 0; i < P.size(); ++i) {
+    worst_corrected = std::max(worst_corrected, std::abs(corrected[i]));
+    worst_plain = std::max(worst_plain, std::abs(plain[i]));
+  }
+  std::printf("largest |drho/dt| / (rho |d_z v_z|): corrected %.3g, plain %.3g\n", worst_corrected / scale,
+              worst_plain / scale);
+  EXPECT_LT(worst_corrected, 1e-9 * scale);
+  // The plain sum at the faces: a large share of the rate it should not have (the top face's
+  // particle counts the vertical compression from one side only, and dilates).
+  EXPECT_GT(worst_plain, 0.1 * scale);
+  // The same field's divergence, non-zero: the corrected rate is -rho tr G at every particle.
+  Mat3 D = G;
+  D(2, 2) = -5.0;  // tr = 15 /s
+  const Particles Q = slab(D);
+  const std::vector<double> c2 = densityRates(Q, true);
+  double worst = 0.0;
+  for (size_t i = 0; i < Q.size(); ++i) worst = std::max(worst, std::abs(c2[i] + Q.rho[i] * 15.0));
+  EXPECT_LT(worst, 1e-9 * Q.rho[0] * 15.0);
+}
+
+TEST(CorrectedContinuity, TheSceneFieldIsCanonicalOnlyWhereChosen) {
+  EXPECT_TRUE(testutil::expectNumericsChoice("continuity", "corrected", "summation").corrected_continuity);
+}
