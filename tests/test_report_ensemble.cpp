@@ -103,6 +103,9 @@ TEST(ReportEnsemble, TwoSchemesAtOneResolutionAreLabelledApart) {
   EXPECT_NE(b.find(", morris_monaghan"), std::string::npos) << b;
   EXPECT_NE(b.find(", mass continuity"), std::string::npos) << b;
   EXPECT_NE(b.find(", tensionless"), std::string::npos) << b;
+  pts[1].scene["numerics"] = {{"continuity", "corrected"}};
+  const std::string c = rows(pts)[1][column("point")];
+  EXPECT_NE(c.find(", corrected continuity"), std::string::npos) << c;
 }
 
 TEST(ReportEnsemble, FigureDataHoldsEveryMember) {

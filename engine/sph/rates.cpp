@@ -210,7 +210,6 @@ double RateEvaluator::finishParticle(const Particles& P, size_t i, const Neighbo
   // so loose sand has no feedback that drives its densities through zero. rz: the ring weights
   // r_j / r_i are in B as in A, and the hoop rate -rho v_r / r stays.
   const Mat3 gradv = strainRateGradient(P, i, Ap, s.M, hoop);
-  out.drho[i] = cfg_.mass_continuity ? -(s.B[0][0] + s.B[1][1] + s.B[2][2]) - rho * hoop : -rho * div;
   // numerics.continuity = "corrected" (1e): the divergence of the corrected gradient, which is
   // exact for a linear velocity field also where the kernel is truncated (a free surface, a thin
   // sheet: there the plain one counts the velocity's change across the sheet only in part). rz:
@@ -218,6 +217,7 @@ double RateEvaluator::finishParticle(const Particles& P, size_t i, const Neighbo
   // conditioned (wellConditioned: a stricter test than the stress rate's fallback, with which
   // the a = 1 column went non-finite at 0.165 s at both h), the plain one.
   if (cfg_.corrected_continuity && wellConditioned(s.M)) out.drho[i] = -rho * gradv.trace();
+  else out.drho[i] = cfg_.mass_continuity ? -(s.B[0][0] + s.B[1][1] + s.B[2][2]) - rho * hoop : -rho * div;
   const Mat3 eps = 0.5 * (gradv + gradv.transpose());
   const Mat3 Rot = 0.5 * (gradv - gradv.transpose());
   const Mat3& S = P.S[i];
@@ -299,10 +299,15 @@ double RateEvaluator::viscosityFactorRate(const Particles& P, size_t i, const Ma
   return source - (f - cfg_.visc_factor_min) * cfg_.switch_decay * eos_.c_signal[i] / h;
 }
 
-bool RateEvaluator::wellConditioned(const double M[6]) const {
+Mat3 RateEvaluator::momentMatrix(const double M[6]) const {
   Mat3 Mm;
   Mm << M[0], M[3], M[4], M[3], M[1], M[5], M[4], M[5], M[2];
   if (cfg_.geometry == Geometry::RZ) Mm(1, 1) = 1.0;
+  return Mm;
+}
+
+bool RateEvaluator::wellConditioned(const double M[6]) const {
+  const Mat3 Mm = momentMatrix(M);
   const double scale = Mm.trace() / 3.0;
   return Mm.determinant() > 0.1 * scale * scale * scale;
 }
@@ -313,9 +318,7 @@ Mat3 RateEvaluator::strainRateGradient(const Particles& P, size_t i, const Mat3&
   // (docs/model.md 1), falling back to the plain one where M is near-singular.
   Mat3 gradv = Ap;
   if (!cfg_.kernel_correction || (!cfg_.correct_projectile && P.body[i] == kProjectile)) return gradv;
-  Mat3 Mm;
-  Mm << M[0], M[3], M[4], M[3], M[1], M[5], M[4], M[5], M[2];
-  if (cfg_.geometry == Geometry::RZ) Mm(1, 1) = 1.0;
+  const Mat3 Mm = momentMatrix(M);
   const double det = Mm.determinant();
   const double scale = Mm.trace() / 3.0;
   if (std::abs(det) > 1e-3 * scale * scale * scale) {

@@ -179,6 +179,9 @@ class RateEvaluator {
   /// The correction matrix M (its 6 sums) well conditioned: det M above 0.1 of its mean diagonal
   /// cubed (in rz with the theta row set to 1), for the corrected continuity (docs/model.md 1e).
   bool wellConditioned(const double M[6]) const;
+  /// The kernel-correction matrix sum_j V_j grad W (x) (x_j - x_i) from its 6 sums (xx yy zz xy
+  /// xz yz); rz: its theta row 1.
+  Mat3 momentMatrix(const double M[6]) const;
   Mat3 strainRateGradient(const Particles& P, size_t i, const Mat3& Ap, const double M[6], double hoop) const;
   /// The Courant, viscous and force limits of particle i's step; step_h > 0 replaces its h.
   double stableStep(const Particles& P, size_t i, double div, double mu_max, double cs_max, const Vec3& acc,
