@@ -12,12 +12,13 @@ Usage: /usr/bin/python3 bench/deposit_shape.py RUN_DIR [RUN_DIR ...]
 import csv
 import json
 import math
+import os
 import sys
 
 
 def shape(folder):
     result = json.load(open(folder + "/result.json"))
-    scene = json.load(open(folder + "/scene.json")) if _exists(folder + "/scene.json") else {}
+    scene = json.load(open(folder + "/scene.json")) if os.path.exists(folder + "/scene.json") else {}
     c = result["collapse"]
     rows = list(csv.DictReader(open(folder + "/profile.csv")))
     r = [float(x["r_m"]) for x in rows]
@@ -66,14 +67,6 @@ def shape(folder):
         "r50": volume_radius(0.5), "r90": volume_radius(0.9), "front_volume": front,
         "H_final": c["final_height_over_R0"],
     }
-
-
-def _exists(p):
-    try:
-        open(p).close()
-        return True
-    except OSError:
-        return False
 
 
 if __name__ == "__main__":
