@@ -64,3 +64,32 @@ TEST(CorrectedContinuity, ALinearFieldGivesTheExactRateAtTheFreeSurfaceToo) {
 TEST(CorrectedContinuity, TheSceneFieldIsCanonicalOnlyWhereChosen) {
   EXPECT_TRUE(testutil::expectNumericsChoice("continuity", "corrected", "summation").corrected_continuity);
 }
+
+TEST(CorrectedContinuity, ADilutedGrainStopsAtTheDensityFloorAndStillCompresses) {
+  // The same block dilating (tr G = 30 /s), its lower half already at 0.4 rho_0: those particles
+  // are below the floor (0.5 rho_0) and no longer dilate; the upper half, at rho_0, dilates at
+  // the exact -rho tr G. In compression the diluted ones follow the rate again. Without the
+  // corrected continuity the floor does not apply.
+  const double rho0 = testutil::quartz().granular.rho0();
+  for (const double sign : {1.0, -1.0}) {
+    const Mat3 G = sign * 10.0 * Mat3::Identity();
+    Particles P = slab(G);
+    for (size_t i = 0; i < P.size(); ++i)
+      if (P.x[i].z() < 3.0 * kH) P.rho[i] = 0.4 * rho0;
+    const std::vector<double> corrected = densityRates(P, true), plain = densityRates(P, false);
+    int diluted = 0;
+    for (size_t i = 0; i < P.size(); ++i) {
+      const double exact = -P.rho[i] * 30.0 * sign;
+      if (P.rho[i] < rho0 && sign > 0.0) {
+        ++diluted;
+        EXPECT_EQ(corrected[i], 0.0) << i;
+        EXPECT_LT(plain[i], 0.0) << i;
+      } else {
+        EXPECT_NEAR(corrected[i], exact, 1e-9 * std::abs(exact)) << i;
+      }
+    }
+    if (sign > 0.0) {
+      EXPECT_EQ(diluted, 7 * 7 * 3);
+    }
+  }
+}
