@@ -4,7 +4,9 @@ run --out folders).
 
 Per folder: h, viscosity scheme, jitter seed; the viscous heat as a fraction of the impact
 energy at 5 ms, 20 ms and the end (energy.csv), the projectile's part of it (result.json
-energy.projectile_viscous_heat_fraction) and the deviatoric work; the crater at a fixed time
+energy.projectile_viscous_heat_fraction) and the deviatoric work; the kinetic energy left at
+1 ms (what is left to dig the crater once the contact has dissipated the rest) and the floor
+(d_c less the rim's height) at 3 ms (crater_history.csv); the crater at a fixed time
 (crater_history.csv, the check nearest --at, default 0.1 s) and at the automatic end. Then
 the mean +- standard error of each (h, scheme) group and the change of the group means from one
 h to the next finer one: the convergence table of docs/validation.md.
@@ -36,13 +38,16 @@ def one(folder, t_fixed):
     visc = scene.get("viscosity", {})
     return {
         "h_cm": 100 * scene["resolution"]["h"],
-        "scheme": visc.get("scheme", "published"),
+        "scheme": visc.get("scheme", "published")
+        + ("+" + scene["numerics"]["continuity"] + "_continuity" if "continuity" in scene.get("numerics", {}) else ""),
         "seed": scene["resolution"].get("seed", 0),
         "visc_5ms": at_time(en, 0.005, "viscous_heat_J") / e_imp,
         "visc_20ms": at_time(en, 0.02, "viscous_heat_J") / e_imp,
         "visc_end": energy["viscous_heat_fraction"],
         "proj_visc_end": energy.get("projectile_viscous_heat_fraction", float("nan")),
         "dev_end": energy["deviatoric_work_fraction"],
+        "kin_1ms": at_time(en, 0.001, "kinetic_J") / e_imp,
+        "floor_3ms": 100 * (at_time(hist, 0.003, "depth_m") - at_time(hist, 0.003, "rim_height_m")),
         "R_rim_fixed": 100 * at_time(hist, t_fixed, "rim_radius_m"),
         "R_app_fixed": 100 * at_time(hist, t_fixed, "apparent_radius_m"),
         "d_c_fixed": 100 * at_time(hist, t_fixed, "depth_m"),
@@ -74,7 +79,7 @@ def main(argv):
     for d in argv:
         if os.path.exists(os.path.join(d, "result.json")):
             runs.append(one(d, t_fixed))
-    keys = ["visc_5ms", "visc_20ms", "visc_end", "proj_visc_end", "dev_end", "R_rim_fixed", "R_app_fixed",
+    keys = ["visc_5ms", "visc_20ms", "visc_end", "proj_visc_end", "dev_end", "kin_1ms", "floor_3ms", "R_rim_fixed", "R_app_fixed",
             "d_c_fixed", "R_rim", "d_c", "R_app", "end_ms", "wall_s"]
     print("h_cm scheme seed " + " ".join(keys))
     for r in sorted(runs, key=lambda r: (r["scheme"], -r["h_cm"], r["seed"])):
@@ -92,7 +97,7 @@ def main(argv):
         for k in keys:
             m, se = mean_se([r[k] for r in g])
             cells.append(f"{k} {m:.4g}+-{se:.2g}")
-            if k in ("R_rim", "d_c", "R_app", "R_rim_fixed", "R_app_fixed", "d_c_fixed") and (scheme, k) in previous:
+            if k in ("R_rim", "d_c", "R_app", "R_rim_fixed", "R_app_fixed", "d_c_fixed", "kin_1ms", "floor_3ms") and (scheme, k) in previous:
                 cells[-1] += f" ({100 * (m / previous[(scheme, k)] - 1):+.1f}%)"
             previous[(scheme, k)] = m
         print(f"{scheme} h={h:.3f} n={len(g)}: " + "; ".join(cells))

@@ -411,3 +411,41 @@ TEST(GradedTarget, AFinerProjectileTouchesTheSurfaceAndKeepsItsEnergyOnAnyThread
               two.energyError());
   EXPECT_LT(std::abs(two.energyError()), 0.02);
 }
+
+TEST(GradedTarget, AFittedProjectileHasItsNominalFaceAtEveryH) {
+  // resolution.projectile_h = "fitted": r_p / ceil(r_p / h), so that whole rings and layers fill
+  // r_p = 0.5 cm and the 1 cm height. At h = 0.3 cm the sand's lattice would put the face at
+  // 0.6 cm (rings at 0.15 and 0.45 cm); fitted, the spacing is 0.25 cm and the face at 0.5 cm.
+  // Where r_p is a multiple of h the fitted lattice is the sand's, and the scene keeps its text.
+  auto j = testutil::smallImpactScene(0.04, 0.003, 0.002);
+  j["geometry"] = "rz";
+  j["resolution"]["projectile_h"] = "fitted";
+  const Scene s = parseScene(j);
+  EXPECT_NEAR(s.projectile_h, 0.0025, 1e-15);
+  Particles P;
+  buildProjectile(s, s.projectileMaterial(), P);
+  double r_out = 0.0, z_lo = 1.0, z_hi = -1.0;
+  for (size_t i = 0; i < P.size(); ++i) {
+    r_out = std::max(r_out, P.x[i].x());
+    z_lo = std::min(z_lo, P.x[i].z());
+    z_hi = std::max(z_hi, P.x[i].z());
+  }
+  EXPECT_EQ(P.size(), 2u * 4u);  // 2 rings, 4 layers
+  EXPECT_NEAR(r_out + 0.5 * s.projectile_h, 0.005, 1e-15);
+  EXPECT_NEAR(z_hi - z_lo + s.projectile_h, 0.01, 1e-15);
+  Scene sand = s;
+  sand.projectile_h = 0.0;
+  Particles Q;
+  buildProjectile(sand, sand.projectileMaterial(), Q);
+  double q_out = 0.0;
+  for (size_t i = 0; i < Q.size(); ++i) q_out = std::max(q_out, Q.x[i].x());
+  EXPECT_NEAR(q_out + 0.5 * s.h, 0.006, 1e-15);
+
+  auto k = testutil::smallImpactScene(0.04, 0.0025, 0.002);
+  k["geometry"] = "rz";
+  const Scene plain = parseScene(k);
+  k["resolution"]["projectile_h"] = "fitted";
+  const Scene fitted = parseScene(k);
+  EXPECT_EQ(fitted.projectileSpacing(), fitted.h);
+  EXPECT_EQ(fitted.resolved().dump(), plain.resolved().dump());
+}

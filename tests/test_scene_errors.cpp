@@ -90,6 +90,8 @@ TEST(SceneErrors, EachKindGivesOneLineNamingTheFieldAndNonZeroExit) {
        "resolution.grading_ratio"},
       {"projectile coarser than the sand", replaced("\"support\": 2.0 }", "\"support\": 2.0, \"projectile_h\": 0.006 }"),
        "resolution.projectile_h"},
+      {"projectile spacing neither a number nor fitted",
+       replaced("\"support\": 2.0 }", "\"support\": 2.0, \"projectile_h\": \"fine\" }"), "resolution.projectile_h"},
       {"finer projectile in 3d", replaced("\"support\": 2.0 }", "\"support\": 2.0, \"projectile_h\": 0.003 }"),
        "resolution.projectile_h"},
       {"target too small for the predicted crater", replaced(", \"allow_small_target\": true", ""), "target.radius"},
