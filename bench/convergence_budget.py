@@ -29,6 +29,17 @@ def at_time(records, t, key):
     return float(best[key])
 
 
+def projectile_lattice(scene):
+    """'' on the sand's lattice, '+fitted_projectile' for projectile_h = "fitted", else its h_p."""
+    res = scene["resolution"]
+    if "projectile_h" not in res or not scene.get("projectile"):
+        return ""
+    r_p, h, h_p = scene["projectile"]["radius"], res["h"], res["projectile_h"]
+    if abs(h_p - r_p / math.ceil(r_p / h - 1e-9)) <= 1e-9 * h:
+        return "+fitted_projectile"
+    return f"+projectile_h={100 * h_p:.4g}cm"
+
+
 def one(folder, t_fixed):
     res = json.load(open(os.path.join(folder, "result.json")))
     scene, crater, energy, run = res["scene"], res["crater"], res["energy"], res["run"]
@@ -39,7 +50,8 @@ def one(folder, t_fixed):
     return {
         "h_cm": 100 * scene["resolution"]["h"],
         "scheme": visc.get("scheme", "published")
-        + ("+" + scene["numerics"]["continuity"] + "_continuity" if "continuity" in scene.get("numerics", {}) else ""),
+        + ("+" + scene["numerics"]["continuity"] + "_continuity" if "continuity" in scene.get("numerics", {}) else "")
+        + projectile_lattice(scene),
         "seed": scene["resolution"].get("seed", 0),
         "visc_5ms": at_time(en, 0.005, "viscous_heat_J") / e_imp,
         "visc_20ms": at_time(en, 0.02, "viscous_heat_J") / e_imp,
@@ -54,6 +66,7 @@ def one(folder, t_fixed):
         "R_rim": 100 * crater["rim_radius_m"],
         "d_c": 100 * crater["depth_m"],
         "R_app": 100 * crater["apparent_radius_m"],
+        "floor": -100 * crater.get("floor_m", float("nan")),
         "end_ms": 1000 * run["t_end_s"],
         "wall_s": run["wall_s"],
         "suspect": bool(run.get("suspect")),
@@ -80,7 +93,7 @@ def main(argv):
         if os.path.exists(os.path.join(d, "result.json")):
             runs.append(one(d, t_fixed))
     keys = ["visc_5ms", "visc_20ms", "visc_end", "proj_visc_end", "dev_end", "kin_1ms", "floor_3ms", "R_rim_fixed", "R_app_fixed",
-            "d_c_fixed", "R_rim", "d_c", "R_app", "end_ms", "wall_s"]
+            "d_c_fixed", "R_rim", "d_c", "R_app", "floor", "end_ms", "wall_s"]
     print("h_cm scheme seed " + " ".join(keys))
     for r in sorted(runs, key=lambda r: (r["scheme"], -r["h_cm"], r["seed"])):
         print(f"{r['h_cm']:.3f} {r['scheme']} {r['seed']} " + " ".join(f"{r[k]:.4g}" for k in keys)
@@ -97,7 +110,7 @@ def main(argv):
         for k in keys:
             m, se = mean_se([r[k] for r in g])
             cells.append(f"{k} {m:.4g}+-{se:.2g}")
-            if k in ("R_rim", "d_c", "R_app", "R_rim_fixed", "R_app_fixed", "d_c_fixed", "kin_1ms", "floor_3ms") and (scheme, k) in previous:
+            if k in ("R_rim", "d_c", "R_app", "R_rim_fixed", "R_app_fixed", "d_c_fixed", "kin_1ms", "floor_3ms", "floor") and (scheme, k) in previous:
                 cells[-1] += f" ({100 * (m / previous[(scheme, k)] - 1):+.1f}%)"
             previous[(scheme, k)] = m
         print(f"{scheme} h={h:.3f} n={len(g)}: " + "; ".join(cells))

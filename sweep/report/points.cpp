@@ -133,6 +133,14 @@ std::string runLabel(const PointData& p) {
     if (sc["numerics"].value("continuity", "published") == "corrected") label += ", corrected continuity";
     if (sc["numerics"].value("contact", "bonded") == "tensionless") label += ", tensionless";
   }
+  // The projectile on a lattice of its own (resolution.projectile_h): "fitted" where it is
+  // r_p / ceil(r_p / h), whole rings across r_p (docs/model.md 1c).
+  if (sc["resolution"].contains("projectile_h") && proj.is_object() && proj.contains("radius")) {
+    const double h = sc["resolution"]["h"].get<double>(), hp = sc["resolution"]["projectile_h"].get<double>();
+    const double r = proj["radius"].get<double>();
+    label += std::abs(hp - r / std::ceil(r / h - 1e-9)) <= 1e-9 * h ? ", fitted projectile"
+                                                                    : ", projectile h " + fmt(100 * hp) + " cm";
+  }
   return label;
 }
 

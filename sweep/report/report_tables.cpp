@@ -20,6 +20,9 @@ const std::vector<ReportTableKind>& reportTables() {
                    "energy the viscosity, the deviatoric stress and the floor took", collapseTable},
       {"ensemble", "each point's replicate members pooled: mean, sd, se and range of R_rim, d_c, apparent crater",
        ensembleTable},
+      {"extrapolation", "per scheme swept over 3 or more h: R_rim, d_c and the apparent radius at the three finest, "
+                        "the observed order, the value extrapolated to h -> 0 and the finest run's grid convergence "
+                        "index (Richardson; Celik et al. 2008)", extrapolationTable},
       {"published", "the 8 published runs (docs/model.md 5) beside this study's runs of the same sand and speed "
                     "(porosity 0.4, Poisson 0.25): R_rim, d_c, alpha and B with the difference per cell",
        publishedTable}};

@@ -1,6 +1,7 @@
 #pragma once
 /// @file report_tables.hpp
 /// @brief The tables of `sweep report` (what a paper would print, docs/model.md 6 and 7), in one registry that also feeds the CLI's allowed values and help.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -28,5 +29,17 @@ Table porosityPoissonTable(const std::vector<PointData>& pts, const std::string&
 Table collapseTable(const std::vector<PointData>& pts, const std::string& axis);
 Table ensembleTable(const std::vector<PointData>& pts, const std::string& axis);
 Table publishedTable(const std::vector<PointData>& pts, const std::string& axis);  // published_table.cpp
+Table extrapolationTable(const std::vector<PointData>& pts, const std::string& axis);  // extrapolation_table.cpp
+
+/// Richardson extrapolation of one measure from three resolutions h1 < h2 < h3 (means f, their
+/// standard errors se; extrapolation_table.cpp): the observed order, the value at h -> 0 and the
+/// finest level's grid convergence index (a fraction). NaN with a status saying why where the
+/// steps change sign or are not resolved at 2 sigma.
+struct RichardsonEstimate {
+  double order = NAN, extrapolated = NAN, gci_fine = NAN;
+  std::string status;
+};
+RichardsonEstimate richardson(double h1, double f1, double se1, double h2, double f2, double se2, double h3, double f3,
+                              double se3);
 
 }  // namespace crater::sweep
