@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 /// @file scene.hpp
 /// @brief A scene (one impact simulation) parsed once into typed, validated structs.
 #include <string>
@@ -108,6 +109,12 @@ struct Scene {
   /// resolution does to the crater (docs/convergence.md). 0: h.
   double projectile_h = 0.0;
   double projectileSpacing() const { return projectile_h > 0.0 ? projectile_h : h; }
+  /// resolution.projectile_h = "fitted": the largest spacing up to h that puts a whole number of
+  /// rings across r_p, r_p / ceil(r_p / h) (h itself where r_p is a multiple of h).
+  static double fittedProjectileSpacing(double r_p, double h) {
+    const double f = r_p / std::ceil(r_p / h - 1e-9);
+    return std::abs(f - h) <= 1e-9 * h ? h : f;
+  }
   /// Particles of more than one smoothing length: the solver's variable-h path.
   bool variableH() const { return graded() || projectileSpacing() != h; }
   double gravity = 9.8;

@@ -196,8 +196,7 @@ Scene readScene(const nlohmann::json& j) {
       // projectile's lattice edge is r_p at every h (on the sand's h it is 1.03 / 1.16 / 1.03 r_p
       // at h = 0.258 / 0.194 / 0.129 cm: docs/model.md 1c). No projectile, or r_p a multiple of h: h.
       const double r_p = s.projectile.present ? s.projectile.radius : 0.0;
-      s.projectile_h = r_p >= 0.5 * s.h ? r_p / std::ceil(r_p / s.h - 1e-9) : s.h;
-      if (std::abs(s.projectile_h - s.h) <= 1e-9 * s.h) s.projectile_h = s.h;  // the sand's lattice fits
+      s.projectile_h = r_p >= 0.5 * s.h ? Scene::fittedProjectileSpacing(r_p, s.h) : s.h;
     } else {
       s.projectile_h = r.number("projectile_h", s.h, 0.5 * s.h, s.h);
     }

@@ -6,6 +6,7 @@
 
 #include "materials/material_library.hpp"
 #include "pi_scaling.hpp"
+#include "scene/scene.hpp"
 #include "util/config_reader.hpp"
 
 namespace crater::sweep {
@@ -138,7 +139,7 @@ std::string runLabel(const PointData& p) {
   if (sc["resolution"].contains("projectile_h") && proj.is_object() && proj.contains("radius")) {
     const double h = sc["resolution"]["h"].get<double>(), hp = sc["resolution"]["projectile_h"].get<double>();
     const double r = proj["radius"].get<double>();
-    label += std::abs(hp - r / std::ceil(r / h - 1e-9)) <= 1e-9 * h ? ", fitted projectile"
+    label += std::abs(hp - crater::Scene::fittedProjectileSpacing(r, h)) <= 1e-9 * h ? ", fitted projectile"
                                                                     : ", projectile h " + fmt(100 * hp) + " cm";
   }
   return label;
