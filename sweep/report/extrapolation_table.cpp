@@ -48,11 +48,6 @@ std::string familyLabel(const PointData& p) {
   return b == std::string::npos ? l : l.erase(a, b + 3 - a);
 }
 
-struct Level {
-  double h;
-  Spread f;
-};
-
 }  // namespace
 
 RichardsonEstimate richardson(double h1, double f1, double se1, double h2, double f2, double se2, double h3, double f3,
