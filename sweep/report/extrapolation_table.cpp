@@ -25,14 +25,11 @@ std::string familyKey(const PointData& p) {
   nlohmann::json s = p.scene;
   if (s.contains("resolution")) {
     nlohmann::json& r = s["resolution"];
-    // A projectile of its own lattice stays apart from one on the sand's: by the label the
-    // reports give it (fitted, or its spacing in units of h).
-    if (r.contains("projectile_h")) {
-      const std::string l = runLabel(p);
-      r["projectile_h"] = l.find(", fitted projectile") != std::string::npos
-                              ? nlohmann::json("fitted")
-                              : nlohmann::json(r["projectile_h"].get<double>() / r["h"].get<double>());
-    }
+    // A projectile of its own lattice stays apart from one on the sand's: fitted, or its
+    // spacing in units of h.
+    if (r.contains("projectile_h"))
+      r["projectile_h"] = fittedProjectile(p) ? nlohmann::json("fitted")
+                                              : nlohmann::json(r["projectile_h"].get<double>() / r["h"].get<double>());
     for (const char* k : {"h", "seed"}) r.erase(k);
   }
   if (s.contains("projectile") && s["projectile"].is_object()) s["projectile"].erase("speed");  // field replicates

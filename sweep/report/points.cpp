@@ -136,13 +136,19 @@ std::string runLabel(const PointData& p) {
   }
   // The projectile on a lattice of its own (resolution.projectile_h): "fitted" where it is
   // r_p / ceil(r_p / h), whole rings across r_p (docs/model.md 1c).
-  if (sc["resolution"].contains("projectile_h") && proj.is_object() && proj.contains("radius")) {
-    const double h = sc["resolution"]["h"].get<double>(), hp = sc["resolution"]["projectile_h"].get<double>();
-    const double r = proj["radius"].get<double>();
-    label += std::abs(hp - crater::Scene::fittedProjectileSpacing(r, h)) <= 1e-9 * h ? ", fitted projectile"
-                                                                    : ", projectile h " + fmt(100 * hp) + " cm";
-  }
+  if (sc["resolution"].contains("projectile_h") && proj.is_object() && proj.contains("radius"))
+    label += fittedProjectile(p) ? ", fitted projectile"
+                                 : ", projectile h " + fmt(100 * sc["resolution"]["projectile_h"].get<double>()) + " cm";
   return label;
+}
+
+bool fittedProjectile(const PointData& p) {
+  const json& r = p.scene["resolution"];
+  const json& proj = p.scene.contains("projectile") ? p.scene["projectile"] : json();
+  if (!r.contains("projectile_h") || !proj.is_object() || !proj.contains("radius")) return false;
+  const double h = r["h"].get<double>();
+  return std::abs(r["projectile_h"].get<double>() - crater::Scene::fittedProjectileSpacing(proj["radius"].get<double>(), h)) <=
+         1e-9 * h;
 }
 
 std::string fmt(double v, const char* f) {
