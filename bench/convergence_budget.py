@@ -34,7 +34,8 @@ def projectile_lattice(scene):
     res = scene["resolution"]
     if "projectile_h" not in res or not scene.get("projectile"):
         return ""
-    r_p, h, h_p = scene["projectile"]["radius"], res["h"], res["projectile_h"]
+    # In a contact zone (resolution.contact_h) the projectile is fitted to that spacing.
+    r_p, h, h_p = scene["projectile"]["radius"], res.get("contact_h", res["h"]), res["projectile_h"]
     if abs(h_p - r_p / math.ceil(r_p / h - 1e-9)) <= 1e-9 * h:
         return "+fitted_projectile"
     return f"+projectile_h={100 * h_p:.4g}cm"
@@ -51,7 +52,9 @@ def one(folder, t_fixed):
         "h_cm": 100 * scene["resolution"]["h"],
         "scheme": visc.get("scheme", "published")
         + ("+" + scene["numerics"]["continuity"] + "_continuity" if "continuity" in scene.get("numerics", {}) else "")
-        + projectile_lattice(scene),
+        + projectile_lattice(scene)
+        + (f"+contact_h={100 * scene['resolution']['contact_h']:.4g}cm_within_{100 * scene['resolution']['contact_radius']:.3g}cm"
+           if "contact_h" in scene["resolution"] else ""),
         "seed": scene["resolution"].get("seed", 0),
         "visc_5ms": at_time(en, 0.005, "viscous_heat_J") / e_imp,
         "visc_20ms": at_time(en, 0.02, "viscous_heat_J") / e_imp,

@@ -1,7 +1,7 @@
 // Physics: a graded r-z target (resolution.graded_radius, docs/model.md 1c): the lattice, a
 // wave crossing the grading, momentum across it, a quiet unstruck target, the energy budget of a
 // quick impact, bit-identical states for 1 and 2 threads and on resume; a projectile finer than the
-// sand (resolution.projectile_h).
+// sand (resolution.projectile_h); a contact zone (resolution.contact_h).
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -39,6 +39,18 @@ nlohmann::json gradedImpact(double end_time) {
   j["resolution"]["graded_radius"] = 0.015;
   j["resolution"]["h_far"] = 0.0075;
   j["resolution"]["grading_ratio"] = 1.1;
+  return j;
+}
+
+/// The quick rz impact with a contact zone (docs/model.md 1c): h / 2 within 5 mm of the
+/// impact point, shells by 1.25 to h, the lattice of h to 2 cm, then shells to 7.5 mm.
+nlohmann::json contactZoneImpact(double end_time) {
+  auto j = gradedImpact(end_time);
+  j["resolution"]["graded_radius"] = 0.02;
+  j["resolution"]["grading_ratio"] = 1.25;
+  j["resolution"]["contact_h"] = 0.00125;
+  j["resolution"]["contact_radius"] = 0.005;
+  j["resolution"]["projectile_h"] = "fitted";
   return j;
 }
 
@@ -92,6 +104,52 @@ TEST(GradedTarget, TheLatticeIsUniformInsideAndGrowsByTheRatioOutside) {
   EXPECT_NEAR(largest, s.h_far, 0.05 * s.h_far);
   std::printf("%zu points (%zu inside the graded radius), area %.4g of %.4g m^2\n", pts.size(), inner, area,
               0.25 * M_PI * edge * edge);
+}
+
+// A contact zone (resolution.contact_h): the square lattice of contact_h as it is within the
+// contact radius, its shells from contact_h up to h, the lattice of h as it is between their end
+// and the graded radius; the areas still tile the quarter disk.
+TEST(GradedTarget, AContactZoneIsFineWithinItsRadiusAndTheLatticeOfHBeyondItsShells) {
+  Scene s = gradedScene(0.002, 0.04, 0.008, 1.1);
+  s.contact_h = 0.0005;
+  s.contact_radius = 0.005;
+  const double outer = contactZoneOuterRadius(s), rc = 2.01;
+  const std::vector<double> shells = contactShellSpacings(s);
+  ASSERT_FALSE(shells.empty());
+  EXPECT_NEAR(shells.front(), s.contact_h * s.grading_ratio, 1e-15);
+  EXPECT_EQ(shells.back(), s.h);
+  for (size_t k = 1; k < shells.size(); ++k) EXPECT_GT(shells[k], shells[k - 1]);
+  const auto pts = gradedPoints(s, 0.1);
+  double area = 0.0, finest = 1.0;
+  size_t fine = 0, middle = 0;
+  for (const GradedPoint& p : pts) {
+    area += p.area;
+    finest = std::min(finest, p.spacing);
+    const double d = std::hypot(p.r, p.z);
+    if (d <= s.contact_radius - rc * s.contact_h) {  // the contact zone's lattice as it is
+      ++fine;
+      EXPECT_EQ(p.spacing, s.contact_h);
+      EXPECT_EQ(p.area, s.contact_h * s.contact_h);
+      EXPECT_NEAR(std::fmod(p.r / s.contact_h, 1.0), 0.5, 1e-9);
+    }
+    if (d > outer + rc * s.h && d < s.graded_radius - rc * s.h) {  // the lattice of h as it is
+      ++middle;
+      EXPECT_EQ(p.spacing, s.h);
+      EXPECT_EQ(p.area, s.h * s.h);
+      EXPECT_NEAR(std::fmod(p.r / s.h, 1.0), 0.5, 1e-9);
+    }
+  }
+  EXPECT_GT(fine, 50u);
+  EXPECT_GT(middle, 100u);
+  // A junction point's spacing is the mean distance to its 4 nearest neighbours (neighbourSpacing),
+  // a little below contact_h where the staircase crowds them; nothing is finer than that.
+  EXPECT_GE(finest, 0.95 * s.contact_h);
+  // Three staircases now (the contact zone's edge, the end of its shells, the graded radius).
+  const double edge = 0.1;
+  EXPECT_NEAR(area, 0.25 * M_PI * edge * edge,
+              0.5 * M_PI * (s.contact_radius * s.contact_h + outer * s.h + s.graded_radius * s.h));
+  std::printf("contact zone: %zu shells to %.4g m, %zu points (%zu fine, %zu at h inside), area %.5g of %.5g m^2\n",
+              shells.size(), outer, pts.size(), fine, middle, area, 0.25 * M_PI * edge * edge);
 }
 
 // The 3d lattice (quarter, half, full): the cubic lattice as it is inside the junction, the
@@ -320,6 +378,10 @@ TEST(GradedTarget, ASphericalPWaveCrossesTheGradingWithoutReflection) {
 // The graded target settles as quietly as the uniform one (test_quiet_target's bounds).
 TEST(GradedTarget, AnUnstruckGradedTargetStaysQuiet) { testutil::expectQuiet(gradedImpact(0.05), "graded rz"); }
 
+TEST(GradedTarget, AnUnstruckContactZoneStaysQuiet) {
+  testutil::expectQuiet(contactZoneImpact(0.05), "graded rz, contact zone");
+}
+
 namespace {
 /// The quick graded impact j run to 2 ms on 1 and 2 threads (bit for bit), resumed (bit for bit):
 /// the moving particles' h from h to beyond 1.5 h, the energy within 2%.
@@ -334,8 +396,8 @@ void expectQuickGradedImpact(nlohmann::json j, const char* label) {
     if (!P.fixed[i]) { h_min = std::min(h_min, P.h[i]); h_max = std::max(h_max, P.h[i]); }
   std::printf("%s quick impact: %zu particles, moving ones' h %.3g to %.3g m, energy error %.3g after 2 ms\n", label,
               P.size(), h_min, h_max, two.energyError());
-  EXPECT_EQ(h_min, s.h);
-  EXPECT_GT(h_max, 1.5 * h_min);
+  EXPECT_EQ(h_min, s.impactSpacing());
+  EXPECT_GT(h_max, 1.5 * s.h);
   EXPECT_LT(std::abs(two.energyError()), 0.02);
   testutil::expectResumeIsBitIdentical(s, 0.00113, 0.002, two, std::string("craterlab_") + label);
 }
@@ -343,6 +405,13 @@ void expectQuickGradedImpact(nlohmann::json j, const char* label) {
 
 TEST(GradedTarget, AQuickImpactKeepsItsEnergyAndIsThreadIndependentAndResumes) {
   expectQuickGradedImpact(gradedImpact(0.002), "graded_rz");
+}
+
+TEST(GradedTarget, AQuickImpactOnAContactZoneKeepsItsEnergyAndIsThreadIndependentAndResumes) {
+  // The projectile fitted to the zone's spacing (r_p = 4 contact_h: the zone's own lattice).
+  const Scene s = parseScene(contactZoneImpact(0.002));
+  EXPECT_EQ(s.projectileSpacing(), s.contact_h);
+  expectQuickGradedImpact(contactZoneImpact(0.002), "contact_zone_rz");
 }
 
 // A wall particle's rates come from its moving neighbours alone (a wall pair has no relative

@@ -48,6 +48,12 @@ std::string replaced(const std::string& from, const std::string& to) {
   return s.replace(at, from.size(), to);
 }
 
+/// The same in geometry "rz" (the contact zone's cases).
+std::string replacedRz(const std::string& from, const std::string& to) {
+  std::string s = replaced(from, to);
+  return s.replace(s.find("\"3d\""), 4, "\"rz\"");
+}
+
 struct BadCase {
   const char* name;
   std::string scene;
@@ -94,6 +100,19 @@ TEST(SceneErrors, EachKindGivesOneLineNamingTheFieldAndNonZeroExit) {
        replaced("\"support\": 2.0 }", "\"support\": 2.0, \"projectile_h\": \"fine\" }"), "resolution.projectile_h"},
       {"finer projectile in 3d", replaced("\"support\": 2.0 }", "\"support\": 2.0, \"projectile_h\": 0.003 }"),
        "resolution.projectile_h"},
+      {"contact zone in 3d", replaced("\"support\": 2.0 }", "\"support\": 2.0, \"graded_radius\": 0.04, \"contact_h\": 0.0025 }"),
+       "resolution.contact_h"},
+      {"contact zone not finer than h", replaced("\"support\": 2.0 }", "\"support\": 2.0, \"graded_radius\": 0.04, \"contact_h\": 0.005 }"),
+       "resolution.contact_h"},
+      {"contact zone without a graded target",
+       replacedRz("\"support\": 2.0 }", "\"support\": 2.0, \"contact_h\": 0.0025 }"),
+       "resolution.contact_h"},
+      {"contact radius inside the projectile",
+       replacedRz("\"support\": 2.0 }", "\"support\": 2.0, \"graded_radius\": 0.04, \"contact_h\": 0.0025, \"contact_radius\": 0.003 }"),
+       "resolution.contact_radius"},
+      {"contact zone reaching beyond the graded radius",
+       replacedRz("\"support\": 2.0 }", "\"support\": 2.0, \"graded_radius\": 0.04, \"contact_h\": 0.0025, \"contact_radius\": 0.035 }"),
+       "resolution.contact_radius"},
       {"target too small for the predicted crater", replaced(", \"allow_small_target\": true", ""), "target.radius"},
       {"auto radius without gravity", [] { auto t = replaced("\"radius\": 0.06", "\"radius\": \"auto\"");
          return t.replace(t.find("\"gravity\": 9.8"), 14, "\"gravity\": 0.0"); }(), "target.radius"},

@@ -40,14 +40,46 @@ struct ZOrder {
 
 /// The points from the junction outward whose kernel sees a whole neighbourhood: not within
 /// a kernel of the free surface or of `extent`. The square lattice inside is left as it is.
+/// With a contact zone, also its shells and both of their junctions (those deeper than a kernel
+/// of h: nearer the surface the truncated sums have no lattice value to be brought to).
 std::vector<size_t> junctionAndShells(const std::vector<GradedPoint>& pts, const Scene& s, double extent) {
   const double rc = s.support * (1.0 + GaussianKernel::kTieTolerance), reach = rc * s.h_far;
+  const double c_in = s.contact_radius - rc * s.contact_h, c_out = contactZoneOuterRadius(s) + rc * s.h;
   std::vector<size_t> out;
   for (size_t i = 0; i < pts.size(); ++i) {
     const double d = std::hypot(pts[i].r, pts[i].z);
-    if (d > s.graded_radius - rc * s.h && -pts[i].z > reach && d < extent - reach) out.push_back(i);
+    const bool contact = s.contactZone() && d > c_in && d < c_out && -pts[i].z > rc * s.h;
+    if ((d > s.graded_radius - rc * s.h && -pts[i].z > reach && d < extent - reach) || contact) out.push_back(i);
   }
   return out;
+}
+
+/// Shells of the given spacings from radius `edge` outward (gradedPoints).
+double addShells(std::vector<GradedPoint>& pts, double edge, const std::vector<double>& spacings) {
+  for (double sp : spacings) {
+    const double rho = edge + 0.5 * sp;
+    const long n = std::max(1L, long(std::lround(0.5 * M_PI * rho / sp)));
+    const double dtheta = 0.5 * M_PI / double(n), area = sp * rho * dtheta;
+    for (long j = 0; j < n; ++j) {
+      const double th = (double(j) + 0.5) * dtheta;
+      pts.push_back({rho * std::cos(th), -rho * std::sin(th), area, std::sqrt(area)});
+    }
+    edge += sp;
+  }
+  return edge;
+}
+
+/// The square lattice of spacing h at distances in (inner, outer] from the impact point.
+void addSquare(std::vector<GradedPoint>& pts, double h, double inner, double outer) {
+  for (long k = 0;; ++k) {
+    const double z = -(double(k) + 0.5) * h;
+    if (-z > outer) break;
+    for (long i = 0;; ++i) {
+      const double r = (double(i) + 0.5) * h, d = std::hypot(r, z);
+      if (d > outer) break;
+      if (d > inner) pts.push_back({r, z, h * h, h});
+    }
+  }
 }
 
 /// The shells' rings sit in a pattern between the square and the hexagonal one (the angular
@@ -123,34 +155,41 @@ std::vector<double> gradedShellSpacings(const Scene& s, double extent, double wa
   return out;
 }
 
+std::vector<double> contactShellSpacings(const Scene& s) {
+  std::vector<double> out;
+  if (!s.contactZone()) return out;
+  double spacing = s.contact_h;
+  while (spacing < s.h) {
+    spacing = std::min(spacing * s.grading_ratio, s.h);
+    out.push_back(spacing);
+  }
+  return out;
+}
+
+double contactZoneOuterRadius(const Scene& s) {
+  double edge = s.contact_radius;
+  for (double sp : contactShellSpacings(s)) edge += sp;
+  return edge;
+}
+
 std::vector<GradedPoint> gradedPoints(const Scene& s, double extent, double wall) {
   std::vector<GradedPoint> pts;
-  const double h = s.h, Rg = s.graded_radius;
+  const double h = s.h, Rg = std::min(s.graded_radius, extent);
   // The square lattice inside Rg: its points cover, on average, the quarter disk of radius Rg
-  // (the lattice-point count of a disk is its area / h^2 to within its perimeter / h).
-  for (long k = 0;; ++k) {
-    const double z = -(double(k) + 0.5) * h;
-    if (-z > std::min(Rg, extent)) break;
-    for (long i = 0;; ++i) {
-      const double r = (double(i) + 0.5) * h;
-      if (std::hypot(r, z) > std::min(Rg, extent)) break;
-      pts.push_back({r, z, h * h, h});
-    }
+  // (the lattice-point count of a disk is its area / h^2 to within its perimeter / h). With a
+  // contact zone, the lattice of contact_h within contact_radius, its shells (each a whole
+  // number of rings, as below) and the lattice of h beyond them; the junctions' areas are
+  // normalised below as the outer one's.
+  if (s.contactZone()) {
+    addSquare(pts, s.contact_h, -1.0, std::min(s.contact_radius, Rg));
+    addSquare(pts, h, addShells(pts, s.contact_radius, contactShellSpacings(s)), Rg);
+  } else {
+    addSquare(pts, h, -1.0, Rg);
   }
   // Shells (gradedShellSpacings): each centred half its spacing s beyond the last one's outer
   // edge, N = round(pi rho / (2 s)) rings at angles (j + 1/2) pi / (2 N) from the surface, each
   // owning pi rho s / (2 N) of the shell's area.
-  double edge = Rg;
-  for (double sp : gradedShellSpacings(s, extent, wall)) {
-    const double rho = edge + 0.5 * sp;
-    const long n = std::max(1L, long(std::lround(0.5 * M_PI * rho / sp)));
-    const double dtheta = 0.5 * M_PI / double(n), area = sp * rho * dtheta;
-    for (long j = 0; j < n; ++j) {
-      const double th = (double(j) + 0.5) * dtheta;
-      pts.push_back({rho * std::cos(th), -rho * std::sin(th), area, std::sqrt(area)});
-    }
-    edge += sp;
-  }
+  addShells(pts, s.graded_radius, gradedShellSpacings(s, extent, wall));
   const std::vector<size_t> fix = junctionAndShells(pts, s, extent - wall);
   const ZOrder zo(pts);
   neighbourSpacing(pts, fix, zo, s.h_far);

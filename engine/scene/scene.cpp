@@ -61,6 +61,10 @@ nlohmann::json Scene::resolved() const {
     j["resolution"]["h_far"] = h_far;
     j["resolution"]["grading_ratio"] = grading_ratio;
   }
+  if (contactZone()) {  // only where given: the ids of scenes without one stay
+    j["resolution"]["contact_h"] = contact_h;
+    j["resolution"]["contact_radius"] = contact_radius;
+  }
   if (projectileSpacing() != h) j["resolution"]["projectile_h"] = projectile_h;  // only where finer
   if (jitter > 0.0) {  // only where given: the ids of unjittered scenes stay
     j["resolution"]["jitter"] = jitter;

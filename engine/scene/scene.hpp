@@ -104,11 +104,22 @@ struct Scene {
   double h_far = 0.0;
   double grading_ratio = 1.1;
   bool graded() const { return graded_radius > 0.0; }
-  /// resolution.projectile_h: the projectile's lattice spacing and smoothing length, from h / 2
-  /// to h (docs/model.md 1c): its rings finer than the sand's, to measure what the projectile's
-  /// resolution does to the crater (docs/convergence.md). 0: h.
+  /// The contact zone of a graded rz target (docs/model.md 1c): the square lattice of spacing
+  /// contact_h (< h) within contact_radius of the impact point, then shells whose spacing grows
+  /// by grading_ratio to h, then the lattice of h. The projectile's first contact, which sets
+  /// how deep it goes and so the crater's floor, is resolved there (docs/convergence.md).
+  /// contact_h 0: none.
+  double contact_h = 0.0;
+  double contact_radius = 0.0;
+  bool contactZone() const { return contact_h > 0.0; }
+  /// The sand's spacing at the impact point: contact_h in a contact zone, else h.
+  double impactSpacing() const { return contactZone() ? contact_h : h; }
+  /// resolution.projectile_h: the projectile's lattice spacing and smoothing length, from half
+  /// the sand's spacing at the impact point (impactSpacing) to it (docs/model.md 1c): its rings
+  /// finer than the sand's, to measure what the projectile's resolution does to the crater
+  /// (docs/convergence.md). 0: impactSpacing().
   double projectile_h = 0.0;
-  double projectileSpacing() const { return projectile_h > 0.0 ? projectile_h : h; }
+  double projectileSpacing() const { return projectile_h > 0.0 ? projectile_h : impactSpacing(); }
   /// resolution.projectile_h = "fitted": the largest spacing up to h that puts a whole number of
   /// rings across r_p, r_p / ceil(r_p / h) (h itself where r_p is a multiple of h).
   static double fittedProjectileSpacing(double r_p, double h) {
@@ -116,7 +127,7 @@ struct Scene {
     return std::abs(f - h) <= 1e-9 * h ? h : f;
   }
   /// Particles of more than one smoothing length: the solver's variable-h path.
-  bool variableH() const { return graded() || projectileSpacing() != h; }
+  bool variableH() const { return graded() || projectileSpacing() != h; }  // a contact zone is graded
   double gravity = 9.8;
   double alpha = 1.0, beta = 2.0;
   /// viscosity.scheme: "published" (alpha and beta everywhere, the paper's) or

@@ -189,16 +189,23 @@ Scene readScene(const nlohmann::json& j) {
     s.graded_radius = r.number("graded_radius", 0.0, 0.0, 100.0);
     s.h_far = r.number("h_far", 4.0 * s.h, s.h, 100.0 * s.h);  // used only with graded_radius
     s.grading_ratio = r.number("grading_ratio", 1.1, 1.0, 1.5);
+    // The contact zone (docs/model.md 1c): contact_h from h / 16 to below h, within
+    // contact_radius (default 2 r_p) of the impact point.
+    s.contact_h = r.number("contact_h", 0.0, 0.0, s.h);
+    if (s.contactZone() && !(s.contact_h >= s.h / 16.0 && s.contact_h < s.h))
+      throw SceneError("resolution.contact_h: must lie in [h/16, h) (m), or be 0 for no contact zone");
+    const double r_p0 = s.projectile.present ? s.projectile.radius : 0.0;
+    s.contact_radius = r.number("contact_radius", 2.0 * r_p0, 0.0, 100.0);
+    const double hi = s.impactSpacing();  // the sand's spacing where the projectile strikes
     if (r.has("projectile_h") && r.raw("projectile_h").is_string()) {
       if (r.raw("projectile_h").get<std::string>() != "fitted")
-        throw SceneError("resolution.projectile_h: expected a spacing in [h/2, h] (m) or \"fitted\"");
+        throw SceneError("resolution.projectile_h: expected a spacing in [h/2, h] (m) or \"fitted\" (h: contact_h where given)");
       // "fitted": the largest spacing <= h that puts a whole number of rings across r_p, so the
       // projectile's lattice edge is r_p at every h (on the sand's h it is 1.03 / 1.16 / 1.03 r_p
       // at h = 0.258 / 0.194 / 0.129 cm: docs/model.md 1c). No projectile, or r_p a multiple of h: h.
-      const double r_p = s.projectile.present ? s.projectile.radius : 0.0;
-      s.projectile_h = r_p >= 0.5 * s.h ? Scene::fittedProjectileSpacing(r_p, s.h) : s.h;
+      s.projectile_h = r_p0 >= 0.5 * hi ? Scene::fittedProjectileSpacing(r_p0, hi) : hi;
     } else {
-      s.projectile_h = r.number("projectile_h", s.h, 0.5 * s.h, s.h);
+      s.projectile_h = r.number("projectile_h", hi, 0.5 * hi, hi);
     }
     if (s.graded() && !(s.grading_ratio > 1.0))
       throw SceneError("resolution.grading_ratio: must lie in (1, 1.5] for a graded target");

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "scene/crater_prediction.hpp"
+#include "scene/graded_lattice.hpp"
 #include "scene/particle_count.hpp"
 #include "scene/scene.hpp"
 #include "util/config_reader.hpp"
@@ -104,6 +105,20 @@ void checkScene(const Scene& s) {
   if (s.graded() && s.target.shape != TargetShape::Hemisphere)
     throw SceneError("resolution.graded_radius: a graded target is a hemisphere (its shells are the container's); "
                      "give target.shape \"hemisphere\" or graded_radius 0");
+  if (s.contactZone()) {
+    if (!s.graded() || s.geometry != Geometry::RZ)
+      throw SceneError("resolution.contact_h: a contact zone is part of a graded rz target (give geometry \"rz\" and "
+                       "resolution.graded_radius)");
+    const double r_p = s.projectile.present ? s.projectile.radius : 0.0;
+    if (!(s.contact_radius >= std::max(r_p, 4.0 * s.contact_h)))
+      throw SceneError("resolution.contact_radius = " + std::to_string(s.contact_radius) +
+                       " m: must be at least projectile.radius and 4 contact_h (" +
+                       std::to_string(std::max(r_p, 4.0 * s.contact_h)) + " m)");
+    if (contactZoneOuterRadius(s) > s.graded_radius - 2.0 * s.h)
+      throw SceneError("resolution.contact_radius = " + std::to_string(s.contact_radius) +
+                       " m: the contact zone and its shells up to h end at " + std::to_string(contactZoneOuterRadius(s)) +
+                       " m, beyond resolution.graded_radius - 2 h; give a smaller contact_radius or a larger graded_radius");
+  }
   if (s.projectileSpacing() != s.h && s.geometry != Geometry::RZ)
     throw SceneError("resolution.projectile_h: a projectile finer than the sand is built in geometry \"rz\" only "
                      "(give h, or leave it out, for 3d)");

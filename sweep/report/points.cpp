@@ -134,19 +134,31 @@ std::string runLabel(const PointData& p) {
     if (sc["numerics"].value("continuity", "published") == "corrected") label += ", corrected continuity";
     if (sc["numerics"].value("contact", "bonded") == "tensionless") label += ", tensionless";
   }
+  // The contact zone (resolution.contact_h, docs/model.md 1c): the sand's spacing where the
+  // projectile strikes, and the projectile's unless it has its own.
+  const json& res = sc["resolution"];
+  if (res.contains("contact_h"))
+    label += ", contact zone " + fmt(100 * res["contact_h"].get<double>()) + " cm within " +
+             fmt(100 * res.value("contact_radius", 0.0)) + " cm";
   // The projectile on a lattice of its own (resolution.projectile_h): "fitted" where it is
   // r_p / ceil(r_p / h), whole rings across r_p (docs/model.md 1c).
-  if (sc["resolution"].contains("projectile_h") && proj.is_object() && proj.contains("radius"))
+  if (res.contains("projectile_h") && proj.is_object() && proj.contains("radius") &&
+      res["projectile_h"].get<double>() != impactSpacing(p))
     label += fittedProjectile(p) ? ", fitted projectile"
-                                 : ", projectile h " + fmt(100 * sc["resolution"]["projectile_h"].get<double>()) + " cm";
+                                 : ", projectile h " + fmt(100 * res["projectile_h"].get<double>()) + " cm";
   return label;
+}
+
+double impactSpacing(const PointData& p) {
+  const json& r = p.scene["resolution"];
+  return r.contains("contact_h") ? r["contact_h"].get<double>() : r["h"].get<double>();
 }
 
 bool fittedProjectile(const PointData& p) {
   const json& r = p.scene["resolution"];
   const json& proj = p.scene.contains("projectile") ? p.scene["projectile"] : json();
   if (!r.contains("projectile_h") || !proj.is_object() || !proj.contains("radius")) return false;
-  const double h = r["h"].get<double>();
+  const double h = impactSpacing(p);  // the sand's spacing at the impact point, as the engine fits it
   return std::abs(r["projectile_h"].get<double>() - crater::Scene::fittedProjectileSpacing(proj["radius"].get<double>(), h)) <=
          1e-9 * h;
 }

@@ -66,6 +66,8 @@ std::string materialOf(const PointData& p);
 double speedOf(const PointData& p);
 /// Legend text of one run: material, speed, geometry and h.
 std::string runLabel(const PointData& p);
+/// The sand's spacing where the projectile strikes: resolution.contact_h in a contact zone, else h.
+double impactSpacing(const PointData& p);
 /// Its projectile on the fitted lattice (resolution.projectile_h = "fitted", whole rings across r_p).
 bool fittedProjectile(const PointData& p);
 /// printf-style text of a number, "" for NaN.
