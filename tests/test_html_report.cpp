@@ -2,7 +2,7 @@
 // (Debian's chromium, installed by scripts/setup.sh --with-browser): the quick study's page has
 // its runs table with one row per point and figures whose images decode to a non-zero size, with
 // no console error; a point made to fail shows its reason; the velocity study's page carries
-// the published runs, the porosity-Poisson page its cells' mean ± se.
+// the published runs, the porosity-Poisson page its cells' mean ± se, a study at three h its extrapolation.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -148,4 +148,34 @@ TEST(HtmlReport, ThePageHoldsTheTablesThatApplyToItsStudy) {
   EXPECT_NE(page.find("id=\"table-published\""), std::string::npos);
   EXPECT_NE(page.find("<td>4.7</td>"), std::string::npos);
   EXPECT_EQ(tableRows(page, "table-porosity-poisson"), 2u);
+}
+
+TEST(HtmlReport, AStudyOfThreeResolutionsShowsItsExtrapolationAndTheFinestRunsError) {
+  // d_c = 4.5 - 3 h (cm) at h = 0.258 / 0.194 / 0.129 cm, set by blocks (no h axis), 2 members
+  // each: the page carries one extrapolation row per measure, the order 1 and d_c at h -> 0.
+  HtmlReportInput in;
+  in.figures = false;
+  in.spec.name = "resolution";
+  Block b;
+  b.has_replicates = true;
+  b.replicates.count = 2;
+  in.spec.blocks = {b};
+  for (double h : {0.00258, 0.00194, 0.00129})
+    for (int k = 0; k < 2; ++k) {
+      PointData p = impact("h" + std::to_string(h) + std::to_string(k), "quartz", 100, 0.4, 5.0, k);
+      p.coords = {{"resolution.h", h}, {"replicate", k}, {"replicate_of", "h" + std::to_string(h)}};
+      p.scene["resolution"]["h"] = h;
+      p.result.crater.depth = (4.5 - 300 * h + (k ? 1e-4 : -1e-4)) / 100;
+      in.done.push_back(p);
+      in.states.push_back({p.id, crater::db::PointStatus::Done, "", p.coords.dump(), "", 0, 0});
+    }
+  const auto tables = applicableTables(in);
+  EXPECT_NE(std::find(tables.begin(), tables.end(), "extrapolation"), tables.end());
+  const std::string page = htmlReport(in);
+  EXPECT_EQ(tableRows(page, "table-extrapolation"), 3u);  // R_rim, d_c, R_app
+  EXPECT_NE(page.find("<td>4.500</td>"), std::string::npos) << page.substr(page.find("table-extrapolation"), 3000);
+  // A study at one h has no such table.
+  in.done.resize(2);
+  const auto one = applicableTables(in);
+  EXPECT_EQ(std::find(one.begin(), one.end(), "extrapolation"), one.end());
 }

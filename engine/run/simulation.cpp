@@ -166,9 +166,7 @@ double Simulation::step(double dt_max) {
   }
   watch_.max_speed_target = std::max(watch_.max_speed_target, vmax);
   watch_.max_accel_target = std::max(watch_.max_accel_target, amax);
-  if (!finite)
-    throw std::runtime_error("non-finite particle state at t = " + std::to_string(t_) + " s (step " +
-                             std::to_string(steps_) + ")");
+  if (!finite) throw std::runtime_error(nonFiniteCulprit());
   if (!(dt > 0.0) || (shortest < dt_max && shortest < 1e-14)) throw std::runtime_error(shortestStepCulprit(r, shortest));
   return dt;
 }
@@ -188,6 +186,24 @@ std::string Simulation::shortestStepCulprit(const Rates& r, double dt) const {
                 dt, t_, steps_, P_.id[k], P_.body[k] == kProjectile ? "projectile" : "target",
                 P_.fixed[k] ? ", wall" : "", P_.x[k].x(), P_.x[k].y(), P_.x[k].z(), P_.v[k].norm(), a,
                 a > 0.0 ? 0.25 * std::sqrt(h / a) : 0.0, P_.rho[k] / m.referenceDensity(), m.pressure(P_.rho[k]));
+  return msg;
+}
+
+std::string Simulation::nonFiniteCulprit() const {
+  size_t n = 0, k = P_.size();
+  for (size_t i = 0; i < P_.size(); ++i)
+    if (!std::isfinite(P_.x[i].squaredNorm() + P_.v[i].squaredNorm() + P_.rho[i])) {
+      ++n;
+      if (k == P_.size()) k = i;
+    }
+  const Material& m = materials_[P_.material[k]];
+  const double h = cfg_.variable_h ? P_.h[k] : cfg_.h;
+  char msg[512];
+  std::snprintf(msg, sizeof msg,
+                "non-finite particle state at t = %.6g s (step %ld): %zu particle(s), the first particle %u (%s%s, "
+                "x = %.4g, %.4g, %.4g m; |v| = %.3g m/s; density %.3g of rho_0; h = %.3g m)",
+                t_, steps_, n, P_.id[k], P_.body[k] == kProjectile ? "projectile" : "target", P_.fixed[k] ? ", wall" : "",
+                P_.x[k].x(), P_.x[k].y(), P_.x[k].z(), P_.v[k].norm(), P_.rho[k] / m.referenceDensity(), h);
   return msg;
 }
 

@@ -117,6 +117,8 @@ class Simulation {
   void settle();
   /// What a collapsed step says: the particle with the shortest stable step and its state.
   std::string shortestStepCulprit(const Rates& r, double dt) const;
+  /// What a non-finite state says: how many particles, and the first one's state and place.
+  std::string nonFiniteCulprit() const;
   void recordEnergy(bool keep_cadence = false);
   /// The check of every end_time / 100: the crater so far and, with run.auto_end, the rule.
   void craterCheck();

@@ -213,6 +213,9 @@ std::vector<std::string> applicableTables(const HtmlReportInput& in) {
   if (in.spec.hasReplicates()) t.push_back("ensemble");
   if (sweeps(in.spec, "target.porosity") || sweeps(in.spec, "target.poisson")) t.push_back("porosity-poisson");
   if (sweeps(in.spec, "resolution.h") || sweeps(in.spec, "target.radius")) t.push_back("convergence");
+  // Wherever a scheme ran at three resolutions (an h axis, or blocks that set h), its numerical
+  // error: the Richardson extrapolation and the finest run's GCI.
+  if (!in.done.empty() && !extrapolationTable(in.done, "").rows.empty()) t.push_back("extrapolation");
   if (scalingApplies(in)) t.push_back("scaling");
   if (std::any_of(in.done.begin(), in.done.end(), [](const PointData& p) { return p.result.has_collapse; }))
     t.push_back("collapse");
