@@ -411,6 +411,10 @@ TEST(GradedTarget, AQuickImpactOnAContactZoneKeepsItsEnergyAndIsThreadIndependen
   // The projectile fitted to the zone's spacing (r_p = 4 contact_h: the zone's own lattice).
   const Scene s = parseScene(contactZoneImpact(0.002));
   EXPECT_EQ(s.projectileSpacing(), s.contact_h);
+  // A zone's ejecta dilate no further than half rho_0 by default (docs/model.md 1e), written in
+  // its scene.
+  EXPECT_EQ(s.density_floor, Scene::kDensityFloor);
+  EXPECT_EQ(s.resolved()["numerics"]["density_floor"], Scene::kDensityFloor);
   expectQuickGradedImpact(contactZoneImpact(0.002), "contact_zone_rz");
 }
 

@@ -113,6 +113,10 @@ TEST(SceneErrors, EachKindGivesOneLineNamingTheFieldAndNonZeroExit) {
       {"contact zone reaching beyond the graded radius",
        replacedRz("\"support\": 2.0 }", "\"support\": 2.0, \"graded_radius\": 0.04, \"contact_h\": 0.0025, \"contact_radius\": 0.035 }"),
        "resolution.contact_radius"},
+      {"density floor at rho_0", replaced("\"support\": 2.0 },", "\"support\": 2.0 }, \"numerics\": { \"density_floor\": 1.0 },"),
+       "numerics.density_floor"},
+      {"negative density floor", replaced("\"support\": 2.0 },", "\"support\": 2.0 }, \"numerics\": { \"density_floor\": -0.1 },"),
+       "numerics.density_floor"},
       {"target too small for the predicted crater", replaced(", \"allow_small_target\": true", ""), "target.radius"},
       {"auto radius without gravity", [] { auto t = replaced("\"radius\": 0.06", "\"radius\": \"auto\"");
          return t.replace(t.find("\"gravity\": 9.8"), 14, "\"gravity\": 0.0"); }(), "target.radius"},

@@ -85,6 +85,9 @@ nlohmann::json Scene::resolved() const {
   if (tensionless_contact) j["numerics"]["contact"] = "tensionless";  // only where chosen: ids stay
   if (mass_continuity) j["numerics"]["continuity"] = "mass";
   if (corrected_continuity) j["numerics"]["continuity"] = "corrected";
+  // Where it is not the scheme's default, and always with a contact zone (whose default it
+  // became after that zone's first runs): the ids of every other scene stay.
+  if (density_floor != defaultDensityFloor() || contactZone()) j["numerics"]["density_floor"] = density_floor;
   nlohmann::json r = {{"end_time", run.end_time}, {"cfl", run.cfl}, {"energy_interval", run.energy_interval},
                       {"snapshots", run.snapshots}, {"auto_end", run.auto_end},
                       {"allow_small_target", run.allow_small_target},

@@ -158,6 +158,12 @@ struct Scene {
   /// or "corrected" (-rho_i tr(L-corrected grad v), the stress rate's gradient: docs/model.md 1e).
   bool mass_continuity = false;
   bool corrected_continuity = false;
+  /// numerics.density_floor: the fraction of rho_0 below which a granular particle dilates no
+  /// further (docs/model.md 1e; 0: none, the paper's continuity as written). Its default,
+  /// defaultDensityFloor(), is 0.5 with the corrected continuity and with a contact zone.
+  double density_floor = 0.0;
+  static constexpr double kDensityFloor = 0.5;  ///< its sensitivity: docs/convergence.md
+  double defaultDensityFloor() const { return corrected_continuity || contactZone() ? kDensityFloor : 0.0; }
   RunSpec run;
   DiagnosticsSpec diagnostics;
   MaterialLibrary library = MaterialLibrary::builtin();

@@ -106,6 +106,7 @@ void readNumerics(ObjectReader& root, Scene& s) {
   const std::string continuity = n.choice("continuity", "published", {"published", "mass", "corrected"});
   s.mass_continuity = continuity == "mass";
   s.corrected_continuity = continuity == "corrected";
+  s.density_floor = n.number("density_floor", s.defaultDensityFloor(), 0.0, 1.0, true);
   n.finish();
 }
 
@@ -226,6 +227,7 @@ Scene readScene(const nlohmann::json& j) {
       throw SceneError("viscosity.alpha_min: must lie in [0, viscosity.alpha = " + std::to_string(s.alpha) + "]");
     v.finish();
   }
+  s.density_floor = s.defaultDensityFloor();  // numerics may give its own
   readNumerics(root, s);
   readRun(root, s);
   readDiagnostics(root, s);

@@ -190,6 +190,7 @@ SolverConfig solverConfigFor(const Scene& s, const Material& target) {
   c.tensionless_contact = s.tensionless_contact;
   c.mass_continuity = s.mass_continuity;
   c.corrected_continuity = s.corrected_continuity;
+  c.density_floor = s.density_floor;
   // Floor: the bulk sound speed at the lithostatic pressure one smoothing length deep (docs/model.md 3).
   const double rho0 = target.granular.rho0();
   const double pf = std::max(rho0 * s.gravity * s.h, 1.0);

@@ -218,14 +218,17 @@ double RateEvaluator::finishParticle(const Particles& P, size_t i, const Neighbo
   // the a = 1 column went non-finite at 0.165 s at both h), the plain one.
   if (cfg_.corrected_continuity && wellConditioned(s.M)) out.drho[i] = -rho * gradv.trace();
   else out.drho[i] = cfg_.mass_continuity ? -(s.B[0][0] + s.B[1][1] + s.B[2][2]) - rho * hoop : -rho * div;
-  // With it, a granular particle dilates no further than kDiluteDensityFloor rho_0. Below rho_0
-  // its pressure is 0 whatever its density (docs/model.md 3), so the floor changes no force of
-  // its own; it bounds the volume m / rho it carries into its neighbours' sums. Two grains
-  // flying apart at a column's front, each the other's only neighbour, fed that volume back
-  // until their densities went from 1500 through 0.05 kg/m^3 to NaN (glass a = 1, 0.129 cm).
-  if (cfg_.corrected_continuity && out.drho[i] < 0.0) {
+  // numerics.density_floor (docs/model.md 1e): a granular particle dilates no further than
+  // density_floor rho_0. Below rho_0 its pressure is 0 whatever its density (docs/model.md 3), so
+  // the floor changes no pressure force of its own; it bounds the volume m / rho it carries into
+  // its neighbours' sums and the 1 / rho of its stress and viscous terms. Two grains flying apart
+  // at a column's front, each the other's only neighbour, fed that volume back until their
+  // densities went from 1500 through 0.05 kg/m^3 to NaN (glass a = 1, 0.129 cm, corrected); a
+  // cloud of a contact zone's fine ejecta, landed at r = 12.4 cm among coarse sand, went from
+  // 0.01 rho_0 to NaN in 2.5 ms (the paper's continuity, 0.194 cm, 180 ms).
+  if (cfg_.density_floor > 0.0 && out.drho[i] < 0.0) {
     const Material& m = materials_[P.material[i]];
-    if (m.kind == MaterialKind::Granular && rho <= kDiluteDensityFloor * m.granular.rho0()) out.drho[i] = 0.0;
+    if (m.kind == MaterialKind::Granular && rho <= cfg_.density_floor * m.granular.rho0()) out.drho[i] = 0.0;
   }
   const Mat3 eps = 0.5 * (gradv + gradv.transpose());
   const Mat3 Rot = 0.5 * (gradv - gradv.transpose());

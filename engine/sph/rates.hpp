@@ -104,9 +104,6 @@ class RateEvaluator {
   /// Extra search radius of the neighbour list, in units of h: the list is rebuilt once any
   /// particle has moved more than half of it.
   static constexpr double kSkin = 0.3;
-  /// With numerics.continuity = "corrected": the least density of a granular particle, as a
-  /// fraction of its material's rho_0 (docs/model.md 1e; its sensitivity in docs/convergence.md).
-  static constexpr double kDiluteDensityFloor = 0.5;
 
  private:
   SolverConfig cfg_;

@@ -41,6 +41,9 @@ struct SolverConfig {
   /// The density rate from the kernel-corrected velocity gradient of the stress rate, -rho_i
   /// tr(grad v) (docs/model.md 1e), where that correction is on; false: the plain gradient.
   bool corrected_continuity = false;
+  /// A granular particle dilates no further than density_floor rho_0 (docs/model.md 1e); 0: no
+  /// floor (the paper's).
+  double density_floor = 0.0;
   double visc_factor_min = 0.1;     ///< f_min = alpha_min / alpha
   double switch_decay = 0.2;        ///< the decay constant (l of tau = h / (l c))
   double cfl = 0.5;
