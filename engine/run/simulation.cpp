@@ -23,6 +23,10 @@ std::vector<Material> runMaterials(const Scene& s) {
   m.push_back(s.projectile.present ? s.projectileMaterial() : s.library.resolve("polycarbonate", "projectile.material"));
   return m;
 }
+/// A particle whose position, velocity and density are all finite.
+bool finiteState(const Particles& P, size_t i) {
+  return std::isfinite(P.x[i].squaredNorm() + P.v[i].squaredNorm() + P.rho[i]);
+}
 }  // namespace
 
 Simulation::Simulation(Scene scene)
@@ -159,7 +163,7 @@ double Simulation::step(double dt_max) {
   double vmax = 0.0, amax = 0.0;
   bool finite = true;
   for (size_t i = 0; i < P_.size(); ++i) {
-    if (!std::isfinite(P_.x[i].squaredNorm() + P_.v[i].squaredNorm() + P_.rho[i])) finite = false;
+    if (!finiteState(P_, i)) finite = false;
     if (P_.body[i] != kTarget || P_.fixed[i]) continue;
     vmax = std::max(vmax, P_.v[i].norm());
     amax = std::max(amax, r.dv[i].norm());  // net acceleration, gravity included
@@ -192,7 +196,7 @@ std::string Simulation::shortestStepCulprit(const Rates& r, double dt) const {
 std::string Simulation::nonFiniteCulprit() const {
   size_t n = 0, k = P_.size();
   for (size_t i = 0; i < P_.size(); ++i)
-    if (!std::isfinite(P_.x[i].squaredNorm() + P_.v[i].squaredNorm() + P_.rho[i])) {
+    if (!finiteState(P_, i)) {
       ++n;
       if (k == P_.size()) k = i;
     }
