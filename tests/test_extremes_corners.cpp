@@ -4,7 +4,8 @@
 // no internal energy below the stored elastic energy (Simulation::energyDeficit), no sand
 // leaving through the container, and no collapse of the time step. The fine points use a 4 cm
 // target so that the test stays short; the full study is run by `sweep run
-// studies/extremes.json` (docs/validation.md).
+// studies/extremes.json` (docs/validation.md). A collapsed step and a non-finite state name
+// their particles.
 #include <gtest/gtest.h>
 
 #include "util/config_reader.hpp"
@@ -78,5 +79,31 @@ TEST(ExtremesCorners, ACollapsedStepNamesTheParticleThatSetIt) {
                        msg.find("particle " + std::to_string(P.id[sand[1]]) + "'s (target, x = 0.02, 0, 1") !=
                            std::string::npos;
     EXPECT_TRUE(named) << msg;
+  }
+}
+
+TEST(ExtremesCorners, ANonFiniteStateNamesHowManyParticlesAndTheFirst) {
+  // One sand particle alone a metre above the target with a non-finite velocity: the step
+  // stops, and says that one particle went, which one, and where it was.
+  auto j = testutil::smallImpactScene();
+  j["numerics"]["time_steps"] = "global";
+  Simulation sim(parseScene(j));
+  sim.prepareTarget();
+  sim.strike();
+  Particles& P = sim.particles();
+  size_t k = 0;
+  while (P.body[k] != kTarget || P.fixed[k]) ++k;
+  P.x[k] = Eigen::Vector3d(0.02, 0.0, 1.0);
+  P.v[k] = Eigen::Vector3d(0.0, 0.0, std::nan(""));
+  try {
+    sim.step(1e-6);
+    FAIL() << "a non-finite state went on";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    std::printf("%s\n", msg.c_str());
+    EXPECT_NE(msg.find("non-finite particle state"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(": 1 particle(s), the first particle " + std::to_string(P.id[k]) + " (target, x = 0.02, 0, "),
+              std::string::npos)
+        << msg;
   }
 }
