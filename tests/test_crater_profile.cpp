@@ -272,35 +272,37 @@ TEST(CraterProfile, ACrestTooFlatToLocateSaysSo) {
   EXPECT_NEAR(m.rim_radius_se, m.fit_window / std::sqrt(3.0), 1e-12);
 }
 
-TEST(AutoEnd, StopsWhenTheApparentCraterAndTheFittedRimHoldAndTheBedIsQuiet) {
-  // The apparent crater grows to 4.2 cm by check 20 and creeps 0.05% a check after; the rim
-  // shrinks by 0.7% a check to check 25, so it stays within its 2% of check 23 from there; the
-  // bed's kinetic energy falls below 5% by check 15. The rule stops 10 checks after check 23.
-  auto R_app = [](int k) { return k < 20 ? 0.042 * k / 20.0 : 0.042 * (1.0 + 0.0005 * (k - 20)); };
-  auto V_app = [&](int k) { return 6e-5 * std::pow(R_app(k) / 0.042, 3); };
-  auto rim = [](int k) { return k < 25 ? 0.06 - 0.0004 * k : 0.05; };
+TEST(AutoEnd, StopsOneWindowAfterTheApparentCraterFormedWhateverCreepsAfter) {
+  // The apparent volume grows to 6e-5 m^3 by check 20 and then creeps by 0.1% a check (3% in 30
+  // checks, as the reference scene's wall subsides); the bed's kinetic energy falls below 5% by
+  // check 15. The volume holds within 2% of check 20's from there: formed at check 30 (10 checks
+  // later), stopped 10 checks after, at 40, however the crater creeps on.
+  auto V_app = [](int k) { return k < 20 ? 6e-5 * std::pow(k / 20.0, 3) : 6e-5 * (1.0 + 0.001 * (k - 20)); };
   AutoEndRule rule;
   int stop = -1;
   for (int k = 0; k < 100 && stop < 0; ++k) {
-    rule.check(R_app(k), V_app(k), rim(k), 0.035, k < 15 ? 0.5 : 0.01);
+    rule.check(0.003 * k, V_app(k), k < 15 ? 0.5 : 0.01);
     if (rule.stopped) stop = k;
   }
-  EXPECT_EQ(stop, 33);
-  // A rim that jumps between two crests 10% apart keeps restarting the window.
-  AutoEndRule jumping;
-  for (int k = 0; k < 60; ++k) jumping.check(0.042, 6e-5, k % 7 == 6 ? 0.055 : 0.05, 0.035, 0.01);
-  EXPECT_FALSE(jumping.stopped);
-  // Growth above the 1% tolerance per window restarts it: 0.2% a check is 2% a window.
+  EXPECT_EQ(stop, 40);
+  EXPECT_DOUBLE_EQ(rule.formed_t, 0.003 * 30);
+  EXPECT_EQ(rule.stable, AutoEndRule::kStableChecks);
+  // A crater that still grows by 0.3% a check (3% a window) never forms.
   AutoEndRule growing;
-  for (int k = 0; k < 60; ++k) growing.check(0.04 * (1.0 + 0.002 * k), 6e-5 * (1.0 + 0.006 * k), 0.05, 0.035, 0.01);
+  for (int k = 0; k < 60; ++k) growing.check(0.003 * k, 6e-5 * (1.0 + 0.003 * k), 0.01);
   EXPECT_FALSE(growing.stopped);
-  // No crater at all (an unstruck target) is no change: it stops after the window. A crater
-  // that then opens restarts it.
+  EXPECT_LT(growing.formed_t, 0.0);
+  // A bed still moving (kinetic energy above 5%) holds it back: formed at the first quiet check.
+  AutoEndRule shaking;
+  for (int k = 0; k < 60 && !shaking.stopped; ++k) shaking.check(0.003 * k, 6e-5, k < 25 ? 0.06 : 0.01);
+  EXPECT_DOUBLE_EQ(shaking.formed_t, 0.003 * 25);
+  // No crater at all (an unstruck target) is no change: it forms after the window and stops one
+  // window later. A crater that then opens restarts the window.
   AutoEndRule none;
-  for (int k = 0; k < 11; ++k) none.check(0.0, 0.0, 0.0, 0.0, 0.01);
+  for (int k = 0; k < 21; ++k) none.check(0.003 * k, 0.0, 0.01);
   EXPECT_TRUE(none.stopped);
   AutoEndRule opens;
-  for (int k = 0; k < 11; ++k) opens.check(k < 8 ? 0.0 : 0.01, k < 8 ? 0.0 : 1e-6, 0.0, 0.0, 0.01);
+  for (int k = 0; k < 21; ++k) opens.check(0.003 * k, k < 8 ? 0.0 : 1e-6, 0.01);
   EXPECT_FALSE(opens.stopped);
 }
 
@@ -322,4 +324,29 @@ TEST(CraterProfile, ALandedEjectaRidgeBeyondTheRimIsNoRim) {
   // vertex outward (measured +0.5 bin).
   EXPECT_NEAR(m.rim_radius, 0.037, kH);
   EXPECT_NEAR(m.rim_radius_bin, 0.06, kH);  // the first-maximum rule takes the ridge
+}
+
+TEST(CraterProfile, GrainsRestingBesideALowColumnDoNotThrowItsSurfaceAway) {
+  // The interpolated free surface (support > 0) scans down from 2h above a column's top for where
+  // the colour field falls to half its lattice value. Three low-density grains resting 1.8 h up on
+  // the two neighbouring ring columns put the field above half already at the scan's start; the
+  // interpolation then extrapolated from two values above half, and a check of the reference
+  // quartz scene (seed 0, 96 ms) read this column's surface at -0.33 m, and the rest of the
+  // crater was taken for a jet standing on it: the whole profile inside 7.8 cm went NaN.
+  ProfileOptions o = options(true);
+  o.support = 2.0;
+  Particles P;
+  const int n = int(kR / kH), low = 20;
+  for (int i = 0; i < n; ++i) addColumn(P, (i + 0.5) * kH, 0.0, i == low ? -0.2 * kH : 0.0);
+  for (const double x : {(low - 0.01) * kH, (low + 1.17) * kH, (low + 1.24) * kH})
+    P.add(Vec3(x, 0.0, 1.8 * kH), Vec3::Zero(), 1600.0, 1.0, 0, false, kTarget);
+  const SurfaceProfile s = surfaceProfile(P, std::vector<int>(P.size(), 100), o);
+  for (int i = low - 3; i <= low + 3; ++i) {
+    ASSERT_TRUE(std::isfinite(s.z[size_t(i)])) << "bin " << i;
+    // On the grains' field, between the lattice's face and just above the grains.
+    EXPECT_GT(s.z[size_t(i)], -kH) << "bin " << i;
+    EXPECT_LT(s.z[size_t(i)], 2.5 * kH) << "bin " << i;
+  }
+  // The grains raise the low column's surface to about their height, not beyond it.
+  EXPECT_GT(s.z[size_t(low)], 0.5 * kH);
 }

@@ -157,8 +157,9 @@ TEST(CraterCli, SoundSpeedMatchesTheGranularLaw) {
 }
 
 TEST(AutoEnd, StopsWhenNothingChangesAndSaysWhy) {
-  // An unstruck target: no crater and no motion, so the automatic end (run.auto_end) stops it
-  // after ten unchanged checks of end_time / 100, long before the end time, and says why.
+  // An unstruck target: no crater and no motion, so the automatic end (run.auto_end) finds it
+  // formed after ten unchanged checks of end_time / 100 and stops it ten checks later, long
+  // before the end time, and says why.
   const auto dir = std::filesystem::temp_directory_path() / ("crater_autoend_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "scene.json") << R"({ "geometry": "3d", "projectile": null,
@@ -170,7 +171,8 @@ TEST(AutoEnd, StopsWhenNothingChangesAndSaysWhy) {
   std::ifstream in(dir / "out" / "result.json");
   const auto r = nlohmann::json::parse(in);
   EXPECT_EQ(r["run"]["stop_reason"].get<std::string>(), "crater_stopped_growing");
-  EXPECT_NEAR(r["run"]["t_end_s"].get<double>(), 11 * 0.0005, 0.0006);  // 11 checks of end_time / 100
+  EXPECT_NEAR(r["run"]["t_end_s"].get<double>(), 21 * 0.0005, 0.0006);  // 21 checks of end_time / 100
+  EXPECT_NEAR(r["run"]["auto_end"]["formed_s"].get<double>(), 11 * 0.0005, 0.0006);
   EXPECT_GE(r["run"]["auto_end"]["stable_checks"].get<int>(), 10);
   // Its history holds every check up to the stop, none with a rim: the highest bump of a flat
   // target is the settling's round-off (nanometres), no crater rim.

@@ -146,7 +146,8 @@ json runJson(const RunInfo& r) {
           {"stop_reason", r.stop_reason},
           {"auto_end", {{"enabled", r.auto_end.enabled}, {"rule", r.auto_end.rule},
                         {"kinetic_fraction_last", r.auto_end.kinetic_fraction_last},
-                        {"stable_checks", r.auto_end.stable_checks}}},
+                        {"stable_checks", r.auto_end.stable_checks},
+                        {"formed_s", r.auto_end.formed_s}}},
           {"resumed", r.resumed},
           {"engine_processes", r.engine_processes},
           {"escaped_particles", r.escaped_particles},
@@ -182,6 +183,7 @@ RunInfo readRun(const json& j) {
   const json& a = sub(j, "auto_end");
   get(a, "enabled", r.auto_end.enabled); get(a, "rule", r.auto_end.rule);
   get(a, "kinetic_fraction_last", r.auto_end.kinetic_fraction_last); get(a, "stable_checks", r.auto_end.stable_checks);
+  get(a, "formed_s", r.auto_end.formed_s);
   get(j, "resumed", r.resumed); get(j, "engine_processes", r.engine_processes);
   get(j, "escaped_particles", r.escaped_particles); get(j, "escaped_particles_max", r.escaped_particles_max);
   get(j, "energy_error", r.energy_error); get(j, "stored_elastic_energy_fraction", r.stored_elastic_energy_fraction);

@@ -30,6 +30,7 @@ struct AutoEndResult {
   std::string rule;
   double kinetic_fraction_last = kMissing;
   int stable_checks = 0;
+  double formed_s = kMissing;  ///< when the apparent crater formed (the rule's first step)
 };
 
 struct RunInfo {

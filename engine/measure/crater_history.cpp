@@ -6,24 +6,25 @@
 
 namespace crater {
 
-void AutoEndRule::check(double R_app, double V_app, double R_rim, double depth, double kinetic) {
+void AutoEndRule::check(double t, double V_app, double kinetic) {
   kinetic_fraction = kinetic;
-  // Against the values at the start of the current window, so that slow growth accumulates. A
-  // measure absent at both ends (no crater: an unstruck target) is no change either.
-  const double now[4] = {R_app, V_app, R_rim, depth};
-  const double tolerance[4] = {kApparentRadius, kApparentVolume, kRimRadius, kDepth};
-  bool same = true;
-  for (int k = 0; k < 4; ++k) {
-    const bool none = now[k] == 0.0 && start[k] == 0.0;
-    same = same && (none || (start[k] > 0.0 && now[k] > 0.0 && std::abs(now[k] - start[k]) <= tolerance[k] * start[k]));
+  if (settled >= 0) {
+    if (++settled >= kSettleChecks) stopped = true;
+    return;
   }
-  if (same) {
+  // Against the value at the start of the current window, so that slow growth accumulates. A
+  // volume absent at both ends (no crater: an unstruck target) is no change either.
+  const bool none = V_app == 0.0 && start == 0.0;
+  if (none || (start > 0.0 && V_app > 0.0 && std::abs(V_app - start) <= kApparentVolume * start)) {
     ++stable;
   } else {
     stable = 0;
-    std::copy(now, now + 4, start);
+    start = V_app;
   }
-  if (kinetic_fraction < kKineticFraction && stable >= kStableChecks) stopped = true;
+  if (kinetic_fraction < kKineticFraction && stable >= kStableChecks) {
+    formed_t = t;
+    settled = 0;
+  }
 }
 
 CraterDrift CraterHistory::drift() const {
@@ -75,7 +76,7 @@ void CraterHistory::record(double t, const CraterMetrics& c, const SurfaceProfil
     s.apparent_volume = c.apparent_volume;
   }
   samples_.push_back(s);
-  if (auto_end_) rule_.check(s.apparent_radius, s.apparent_volume, s.rim_radius, s.depth, s.bedKinetic());
+  if (auto_end_) rule_.check(t, s.apparent_volume, s.bedKinetic());
 }
 
 CsvTable CraterHistory::table() const {

@@ -27,33 +27,34 @@ struct CraterSample {
   double bedKinetic() const { return kinetic_fraction - escaped_kinetic_fraction; }
 };
 
-/// The automatic end, on quantities that converge: the run stops once the apparent crater's
-/// radius and volume and the fitted rim's radius and depth (crater_profile.hpp) have each stayed
-/// within their tolerance of their values at the start of a window of kStableChecks checks (a
-/// tenth of end_time), and the bed's kinetic energy (the escaped ejecta's left out) is below
-/// kKineticFraction of the impact energy. The apparent crater settles first (the reference rz
-/// scene's from about 45 ms), the rim while the landed ejecta slump (to about 90 ms): the rim's
-/// tolerance keeps the run going until both hold. Tolerances are fractions of the crater, not of
-/// h, so that the stop does not move with the resolution. The single-bin rim of the earlier
-/// rule jumped between crests and restarted its window (stops 93 ms to 0.3 s for identical
-/// scenes). (Elastic ringing in the container keeps a few percent of the impact energy moving
-/// long after the crater is done: measured 2.5% at 0.3 s in the 6 cm quick target, so a
-/// stricter energy test never ends.)
+/// The automatic end, in two steps. First the apparent crater has formed: its volume has stayed
+/// within kApparentVolume of its value at the start of a window of kStableChecks checks (a tenth
+/// of end_time), with the bed's kinetic energy (the escaped ejecta's left out) below
+/// kKineticFraction of the impact energy. Then the run goes on for kSettleChecks more checks,
+/// while the rim settles (the landed ejecta slump), and stops: the stop no longer waits for the
+/// crater to hold still. It never does: the target's waves, undamped in the fixed container,
+/// keep 0.5-1% of the impact energy moving, and the crater creeps under them (the reference rz
+/// scene's apparent radius +5% from 130 to 300 ms, d_c -4%, the rim crest jumping to ridges). A
+/// rule that waited for all four measures to hold stopped wherever the creep paused (96-288 ms
+/// for 8 jitter replicates of one scene); the volume stops growing at 75-90 ms in each of them.
+/// Tolerances are fractions of the crater, not of h, so that the stop does not move with the
+/// resolution. crater.drift then reports the creep over the last window.
 struct AutoEndRule {
   static constexpr double kKineticFraction = 0.05;
-  static constexpr double kApparentRadius = 0.01, kApparentVolume = 0.03, kRimRadius = 0.02, kDepth = 0.03;
-  static constexpr int kStableChecks = 10;
+  static constexpr double kApparentVolume = 0.02;
+  static constexpr int kStableChecks = 10, kSettleChecks = 10;
   static constexpr const char* kText =
-      "apparent radius within 1%, apparent volume 3%, fitted rim radius 2% and depth 3% of their values at the start "
-      "of a window of 10 checks (end_time/100 apart), and the bed's kinetic energy (escaped particles excluded) < 5% "
-      "of the impact energy";
-  /// The window's start: apparent radius, apparent volume, rim radius, depth (0: none found).
-  double start[4] = {-1.0, -1.0, -1.0, -1.0};
+      "the apparent crater formed (its volume within 2% of its value at the start of a window of 10 checks, "
+      "end_time/100 apart, with the bed's kinetic energy (escaped particles excluded) < 5% of the impact energy), "
+      "then 10 checks more while the rim settles";
+  double start = -1.0;  ///< the apparent volume at the window's start (0: none found)
   double kinetic_fraction = 1.0;
-  int stable = 0;
+  int stable = 0;    ///< checks within the tolerance of the window's start
+  int settled = -1;  ///< checks since the crater formed; -1 before
+  double formed_t = -1.0;  ///< the time it formed [s]; -1 before
   bool stopped = false;
-  /// Take one check (each measure 0 while there is none: no crater is no change).
-  void check(double R_app, double V_app, double R_rim, double depth, double bed_kinetic_fraction);
+  /// Take one check at time t (the apparent volume 0 while there is none: no crater is no change).
+  void check(double t, double V_app, double bed_kinetic_fraction);
 };
 
 /// How much a measure moved over the last window of the automatic end's checks (the last

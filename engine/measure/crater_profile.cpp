@@ -53,12 +53,21 @@ class ColourField {
   /// The surface height on the axis of column (ix, iy) of `cols` (nx x ny), from its top
   /// particle `top`: the highest point, scanning down from 2h above it in steps of h/8, where
   /// the field reaches half its lattice value (linear between the steps). `top` - h/2, the
-  /// lattice's face, where it never does.
+  /// lattice's face, where it never does. Grains resting on the neighbouring columns can hold
+  /// the field above half already 2h above a low column's top: the scan then starts higher, by
+  /// h/2 at a time (up to 8h), so that it always interpolates across the crossing (extrapolated
+  /// from two values above half, one check of the reference scene put a column 33 cm down).
   double surface(const std::vector<std::vector<Vec3>>& cols, size_t nx, size_t ny, size_t ix, size_t iy,
                  const Vec3& axis, double top) const {
     const double step = 0.125 * o_.bin;
     double z = top + 2.0 * o_.bin, c_above = field(cols, nx, ny, ix, iy, axis, z);
-    for (int k = 0; k < 40; ++k) {
+    int steps = 40;  // down to 3h below the top
+    for (int k = 0; k < 12 && c_above >= half_; ++k, steps += 4) {
+      z += 0.5 * o_.bin;
+      c_above = field(cols, nx, ny, ix, iy, axis, z);
+    }
+    if (c_above >= half_) return z;  // no crossing within 8h above the top: report the scan's top
+    for (int k = 0; k < steps; ++k) {
       const double z_below = z - step, c = field(cols, nx, ny, ix, iy, axis, z_below);
       if (c >= half_) return z_below + step * (c - half_) / (c - c_above);
       z = z_below;

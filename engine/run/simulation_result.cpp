@@ -92,7 +92,8 @@ RunResult Simulation::makeResult(const CraterMetrics& cm, const SurfaceProfile& 
   r.settle_time_s = settle_time_;
   r.t_end_s = t_;
   r.stop_reason = stopped() ? "crater_stopped_growing" : "end_time";
-  r.auto_end = {scene_.run.auto_end, AutoEndRule::kText, history_.rule().kinetic_fraction, history_.rule().stable};
+  r.auto_end = {scene_.run.auto_end, AutoEndRule::kText, history_.rule().kinetic_fraction, history_.rule().stable,
+                history_.rule().formed_t >= 0.0 ? history_.rule().formed_t : kMissing};
   r.resumed = attempts_ > 1;
   r.engine_processes = attempts_;
   r.escaped_particles = escapedParticles();
