@@ -1,8 +1,7 @@
 #!/usr/bin/env python3
 """R_rim as the crater forms, over ensembles of runs: reads crater_history.csv of each run folder
-given, applies the automatic end's rule (simulation.hpp: R_rim and d_c within h/2 of the start
-of a window of 10 checks, target kinetic energy < 5% of the impact energy) to each history, and
-prints, per ensemble, R_rim where that rule would have stopped the run and the mean R_rim in time
+given, applies the automatic end's rule (bench/end_rules.py, as engine/measure/crater_history.hpp)
+to each history, and prints, per ensemble, R_rim where that rule would have stopped the run and the mean R_rim in time
 windows (each run's mean over its checks in the window, then mean +- standard error over runs).
 
 Usage: bench/rim_history.py --h 0.005 LABEL=GLOB [LABEL=GLOB ...]
@@ -15,29 +14,16 @@ import glob
 import math
 import os
 import statistics
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import end_rules  # noqa: E402
 
 WINDOWS_MS = [(50, 80), (80, 110), (110, 150), (150, 200), (200, 250), (250, 300), (150, 300)]
 
 
 def load(folder):
-    with open(folder + "/crater_history.csv") as f:
-        rows = list(csv.DictReader(f))
-    return [(float(r["t_s"]), float(r["rim_radius_m"]), float(r["depth_m"]),
-             float(r["target_kinetic_fraction"])) for r in rows]
-
-
-def auto_stop(history, h, window=10, kinetic=0.05):
-    """Index of the check at which the automatic end would stop (the last one if never)."""
-    last_r = last_d = None
-    stable = 0
-    for i, (_, r, d, k) in enumerate(history):
-        if last_r is not None and abs(r - last_r) <= 0.5 * h and abs(d - last_d) <= 0.5 * h:
-            stable += 1
-        else:
-            stable, last_r, last_d = 0, r, d
-        if k < kinetic and stable >= window:
-            return i
-    return len(history) - 1
+    return [(h["t_s"], h["rim_radius_m"], h["depth_m"], h["bed_kinetic_fraction"]) for h in end_rules.load(folder)]
 
 
 def mean_se(values):
@@ -48,19 +34,20 @@ def mean_se(values):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--h", type=float, required=True, help="smoothing length of the runs [m]")
+    ap.add_argument("--h", type=float, help="smoothing length of the runs [m] (unused: the rule is in fractions of the crater)")
     ap.add_argument("ensembles", nargs="+", help="LABEL=GLOB of run folders")
     a = ap.parse_args()
-    ens = {}
+    ens, ens_folders = {}, {}
     for spec in a.ensembles:
         label, pattern = spec.split("=", 1)
         folders = sorted(f for f in glob.glob(pattern) if os.path.exists(f + "/result.json"))  # finished runs
         if not folders:
             raise SystemExit(f"rim_history: no run folder matches {pattern}")
         ens[label] = [load(f) for f in folders]
+        ens_folders[label] = folders
     print("At the automatic end's stop (rule applied to each history):")
     for label, hs in ens.items():
-        stops = [auto_stop(x, a.h) for x in hs]
+        stops = [end_rules.automatic_end(x) for x in (end_rules.load(f) for f in ens_folders[label])]
         rr = [100 * x[i][1] for x, i in zip(hs, stops)]
         tt = [1000 * x[i][0] for x, i in zip(hs, stops)]
         m, se = mean_se(rr)

@@ -287,6 +287,16 @@ TEST(AutoEnd, StopsOneWindowAfterTheApparentCraterFormedWhateverCreepsAfter) {
   EXPECT_EQ(stop, 40);
   EXPECT_DOUBLE_EQ(rule.formed_t, 0.003 * 30);
   EXPECT_EQ(rule.stable, AutoEndRule::kStableChecks);
+  // A crater that fills in by 0.5% a check after check 20 (5% a window, as a glass bed at
+  // porosity 0.3 does) formed all the same: at check 30, stopped at 40.
+  AutoEndRule filling;
+  int filled = -1;
+  for (int k = 0; k < 100 && filled < 0; ++k) {
+    const double V = k < 20 ? 6e-5 * std::pow(k / 20.0, 3) : 6e-5 * (1.0 - 0.005 * (k - 20));
+    filling.check(0.003 * k, V, k < 15 ? 0.5 : 0.01);
+    if (filling.stopped) filled = k;
+  }
+  EXPECT_EQ(filled, 40);
   // A crater that still grows by 0.3% a check (3% a window) never forms.
   AutoEndRule growing;
   for (int k = 0; k < 60; ++k) growing.check(0.003 * k, 6e-5 * (1.0 + 0.003 * k), 0.01);

@@ -12,10 +12,12 @@ void AutoEndRule::check(double t, double V_app, double kinetic) {
     if (++settled >= kSettleChecks) stopped = true;
     return;
   }
-  // Against the value at the start of the current window, so that slow growth accumulates. A
+  // Against the value at the start of the current window, so that slow growth accumulates. Only
+  // growth counts: once formed, the crater fills in as its walls slump (a glass bed at porosity
+  // 0.3 loses 4-5% of its volume a window from 70 ms on, and a two-sided test never held). A
   // volume absent at both ends (no crater: an unstruck target) is no change either.
   const bool none = V_app == 0.0 && start == 0.0;
-  if (none || (start > 0.0 && V_app > 0.0 && std::abs(V_app - start) <= kApparentVolume * start)) {
+  if (none || (start > 0.0 && V_app > 0.0 && V_app - start <= kApparentVolume * start)) {
     ++stable;
   } else {
     stable = 0;

@@ -27,9 +27,9 @@ struct CraterSample {
   double bedKinetic() const { return kinetic_fraction - escaped_kinetic_fraction; }
 };
 
-/// The automatic end, in two steps. First the apparent crater has formed: its volume has stayed
-/// within kApparentVolume of its value at the start of a window of kStableChecks checks (a tenth
-/// of end_time), with the bed's kinetic energy (the escaped ejecta's left out) below
+/// The automatic end, in two steps. First the apparent crater has formed: its volume has grown
+/// by no more than kApparentVolume of its value at the start of a window of kStableChecks checks
+/// (a tenth of end_time; the slumping walls' infill after it does not count), with the bed's kinetic energy (the escaped ejecta's left out) below
 /// kKineticFraction of the impact energy. Then the run goes on for kSettleChecks more checks,
 /// while the rim settles (the landed ejecta slump), and stops: the stop no longer waits for the
 /// crater to hold still. It never does: the target's waves, undamped in the fixed container,
@@ -44,7 +44,7 @@ struct AutoEndRule {
   static constexpr double kApparentVolume = 0.02;
   static constexpr int kStableChecks = 10, kSettleChecks = 10;
   static constexpr const char* kText =
-      "the apparent crater formed (its volume within 2% of its value at the start of a window of 10 checks, "
+      "the apparent crater formed (its volume grown by at most 2% of its value at the start of a window of 10 checks, "
       "end_time/100 apart, with the bed's kinetic energy (escaped particles excluded) < 5% of the impact energy), "
       "then 10 checks more while the rim settles";
   double start = -1.0;  ///< the apparent volume at the window's start (0: none found)
