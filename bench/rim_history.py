@@ -9,7 +9,6 @@ Usage: bench/rim_history.py --h 0.005 LABEL=GLOB [LABEL=GLOB ...]
 Standard library only.
 """
 import argparse
-import csv
 import glob
 import math
 import os
@@ -22,8 +21,9 @@ import end_rules  # noqa: E402
 WINDOWS_MS = [(50, 80), (80, 110), (110, 150), (150, 200), (200, 250), (250, 300), (150, 300)]
 
 
-def load(folder):
-    return [(h["t_s"], h["rim_radius_m"], h["depth_m"], h["bed_kinetic_fraction"]) for h in end_rules.load(folder)]
+def tuples(history):
+    """(t, R_rim, d_c, bed kinetic fraction) per check of one end_rules.load history."""
+    return [(h["t_s"], h["rim_radius_m"], h["depth_m"], h["bed_kinetic_fraction"]) for h in history]
 
 
 def mean_se(values):
@@ -37,17 +37,17 @@ def main():
     ap.add_argument("--h", type=float, help="smoothing length of the runs [m] (unused: the rule is in fractions of the crater)")
     ap.add_argument("ensembles", nargs="+", help="LABEL=GLOB of run folders")
     a = ap.parse_args()
-    ens, ens_folders = {}, {}
+    ens, raw = {}, {}
     for spec in a.ensembles:
         label, pattern = spec.split("=", 1)
         folders = sorted(f for f in glob.glob(pattern) if os.path.exists(f + "/result.json"))  # finished runs
         if not folders:
             raise SystemExit(f"rim_history: no run folder matches {pattern}")
-        ens[label] = [load(f) for f in folders]
-        ens_folders[label] = folders
+        raw[label] = [end_rules.load(f) for f in folders]
+        ens[label] = [tuples(x) for x in raw[label]]
     print("At the automatic end's stop (rule applied to each history):")
     for label, hs in ens.items():
-        stops = [end_rules.automatic_end(x) for x in (end_rules.load(f) for f in ens_folders[label])]
+        stops = [end_rules.automatic_end(x) for x in raw[label]]
         rr = [100 * x[i][1] for x, i in zip(hs, stops)]
         tt = [1000 * x[i][0] for x, i in zip(hs, stops)]
         m, se = mean_se(rr)
