@@ -32,11 +32,12 @@ struct CraterSample {
 /// (a tenth of end_time; the slumping walls' infill after it does not count), with the bed's
 /// kinetic energy (the escaped ejecta's left out) below kKineticFraction of the impact energy.
 /// Then the run goes on for kSettleChecks more checks, while the rim settles (the landed ejecta
-/// slump), and stops: the stop no longer waits for the crater to hold still. It never does: the target's waves, undamped in the fixed container,
-/// keep 0.5-1% of the impact energy moving, and the crater creeps under them (the reference rz
-/// scene's apparent radius +6% from 120 to 300 ms, d_c -4.5%, the rim crest jumping to ridges). A
-/// rule that waited for all four measures to hold stopped wherever the creep paused (96-288 ms
-/// for 8 jitter replicates of one scene); the volume stops growing at 75-90 ms in each of them.
+/// slump), and stops: the stop no longer waits for the crater to hold still. It never does: the
+/// target's waves, undamped in the fixed container, keep 0.5-1% of the impact energy moving, and
+/// the crater creeps under them (the reference rz scene's apparent radius +6% from 120 to 300 ms,
+/// d_c -4.5%, the rim crest jumping to ridges). A rule that waited for all four measures to hold
+/// stopped wherever the creep paused (96-288 ms for 8 jitter replicates of one scene); the volume
+/// stops growing at 75-90 ms in each of them.
 /// Tolerances are fractions of the crater, not of h, so that the stop does not move with the
 /// resolution. crater.drift then reports the creep over the last window.
 struct AutoEndRule {
