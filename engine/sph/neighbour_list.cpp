@@ -40,6 +40,7 @@ NeighbourData RateEvaluator::ghostData(const Ghost& g) const {
   m.x += g.shift_x;
   m.y += g.shift_y;
   m.z += g.shift_z;
+  if (cfg_.geometry == Geometry::RZ) m.ir = 1.0 / std::max(std::fabs(m.x), cfg_.axisRadius());
   return m;
 }
 

@@ -109,6 +109,7 @@ class NeighbourSet {
   template <bool VarH = false>
   void computeKernel(const NeighbourData& a, double inv_h2) {
     w_.resize(padded());
+    if (VarH) ih2_.resize(padded());
     for (size_t q0 = 0; q0 < padded(); q0 += kLanes) {
       const NeighbourData* const* b = at(q0);
       const Lanes dx = a.x - field(b, &NeighbourData::x), dy = a.y - field(b, &NeighbourData::y),
@@ -117,11 +118,15 @@ class NeighbourSet {
       if constexpr (VarH) {
         const Lanes hab = pairH(a.h, field(b, &NeighbourData::h));
         ih2 = 1.0 / (hab * hab);
+        std::memcpy(ih2_.data() + q0, &ih2, sizeof ih2);
       }
       const Lanes e = gaussianExp(-(dx * dx + dy * dy + dz * dz) * ih2);
       std::memcpy(w_.data() + q0, &e, sizeof e);
     }
   }
+  /// 1 / h_ab^2 of neighbours q0 .. q0 + kLanes - 1 (computeKernel<true> first): the pair
+  /// terms reuse the kernel pass's division.
+  Lanes invH2(size_t q0) const { return loadLanes(ih2_.data() + q0); }
   /// exp(-r^2 / h^2) of neighbours q0 .. q0 + kLanes - 1 (computeKernel first).
   Lanes kernel(size_t q0) const { return loadLanes(w_.data() + q0); }
   /// Neighbours inside the cut-off; padded(): rounded up to whole lanes.
@@ -132,7 +137,7 @@ class NeighbourSet {
 
  private:
   std::vector<const NeighbourData*> ptr_;
-  std::vector<double> w_;
+  std::vector<double> w_, ih2_;
   NeighbourData pad_;
   size_t size_ = 0;
 };
@@ -142,18 +147,33 @@ struct PairGeometry {
   Lanes dx, dy, dz, r2, F, gx, gy, gz, dvx, dvy, dvz;
 };
 
+/// a . b of two lane vectors of 3-vectors. RZ: the rings lie in the r-z half-plane y = 0 with
+/// no theta velocity, so every y component (dy, gy, dvy) is exactly 0 and its term is left out:
+/// (a_x b_x + 0) + a_z b_z is a_x b_x + a_z b_z to the bit (up to the sign of a zero result).
+template <bool RZ>
+inline Lanes dot3(Lanes ax, Lanes ay, Lanes az, Lanes bx, Lanes by, Lanes bz) {
+  if constexpr (RZ) return ax * bx + az * bz;
+  else return ax * bx + ay * by + az * bz;
+}
+
 /// Continuity, the velocity gradient and the kernel-correction moments (docs/model.md 1): the
-/// neighbour's volume Vj and mass mB as the geometry weights them.
+/// neighbour's volume Vj and mass mB as the geometry weights them. RZ: the sums of a y (theta)
+/// component, exactly 0 for every pair (dot3), are not formed; they stay 0.
+template <bool RZ>
 inline void addGradients(const PairGeometry& g, Lanes Vj, Lanes mB, LaneSums& s) {
-  s.A[0] += Vj * g.dvx * g.gx; s.A[1] += Vj * g.dvx * g.gy; s.A[2] += Vj * g.dvx * g.gz;
-  s.A[3] += Vj * g.dvy * g.gx; s.A[4] += Vj * g.dvy * g.gy; s.A[5] += Vj * g.dvy * g.gz;
-  s.A[6] += Vj * g.dvz * g.gx; s.A[7] += Vj * g.dvz * g.gy; s.A[8] += Vj * g.dvz * g.gz;
-  s.B[0] += mB * g.dvx * g.gx; s.B[1] += mB * g.dvx * g.gy; s.B[2] += mB * g.dvx * g.gz;
-  s.B[3] += mB * g.dvy * g.gx; s.B[4] += mB * g.dvy * g.gy; s.B[5] += mB * g.dvy * g.gz;
-  s.B[6] += mB * g.dvz * g.gx; s.B[7] += mB * g.dvz * g.gy; s.B[8] += mB * g.dvz * g.gz;
+  s.A[0] += Vj * g.dvx * g.gx; s.A[2] += Vj * g.dvx * g.gz;
+  s.A[6] += Vj * g.dvz * g.gx; s.A[8] += Vj * g.dvz * g.gz;
+  s.B[0] += mB * g.dvx * g.gx; s.B[2] += mB * g.dvx * g.gz;
+  s.B[6] += mB * g.dvz * g.gx; s.B[8] += mB * g.dvz * g.gz;
   const Lanes VF = -Vj * g.F;  // gradW (x) (x_j - x_i) = -F dx (x) dx
-  s.M[0] += VF * g.dx * g.dx; s.M[1] += VF * g.dy * g.dy; s.M[2] += VF * g.dz * g.dz;
-  s.M[3] += VF * g.dx * g.dy; s.M[4] += VF * g.dx * g.dz; s.M[5] += VF * g.dy * g.dz;
+  s.M[0] += VF * g.dx * g.dx; s.M[2] += VF * g.dz * g.dz; s.M[4] += VF * g.dx * g.dz;
+  if constexpr (!RZ) {
+    s.A[1] += Vj * g.dvx * g.gy; s.A[3] += Vj * g.dvy * g.gx; s.A[4] += Vj * g.dvy * g.gy;
+    s.A[5] += Vj * g.dvy * g.gz; s.A[7] += Vj * g.dvz * g.gy;
+    s.B[1] += mB * g.dvx * g.gy; s.B[3] += mB * g.dvy * g.gx; s.B[4] += mB * g.dvy * g.gy;
+    s.B[5] += mB * g.dvy * g.gz; s.B[7] += mB * g.dvz * g.gy;
+    s.M[1] += VF * g.dy * g.dy; s.M[3] += VF * g.dx * g.dy; s.M[5] += VF * g.dy * g.dz;
+  }
 }
 
 /// Monaghan viscosity Pi (docs/model.md 1), approaching pairs only, (v_i - v_j).(x_i - x_j) < 0;
@@ -161,9 +181,10 @@ inline void addGradients(const PairGeometry& g, Lanes Vj, Lanes mB, LaneSums& s)
 /// viscosity factors alpha_i / alpha (docs/model.md 1b), whose pair mean scales alpha and beta
 /// alike (1 with the published scheme, where the product is exact and the sums unchanged).
 /// hab, hab2: the pair's smoothing length and its square (k.h, k.h2 on a uniform lattice).
+template <bool RZ>
 inline Lanes viscosity(const PairConstants& k, const PairGeometry& g, Lanes hab, Lanes hab2, double c_a, Lanes c_b,
                        double rho_a, Lanes rho_b, double f_a, Lanes f_b, LaneSums& s) {
-  const Lanes vr = -(g.dvx * g.dx + g.dvy * g.dy + g.dvz * g.dz);
+  const Lanes vr = -dot3<RZ>(g.dvx, g.dvy, g.dvz, g.dx, g.dy, g.dz);
   const Lanes zero = {};
   const auto approaching = vr < 0.0;
   const Lanes mu = hab * vr / (g.r2 + 0.01 * hab2);
@@ -198,14 +219,17 @@ inline void addMomentum3d(const PairGeometry& g, Lanes mj, const Lanes t[6], Lan
 /// inward force of order q / (2 rho r) on every compressed ring, largest next to the axis: it
 /// held the projectile back, and the rz crater at h = r_p was 32% smaller than the 3d quarter's
 /// (docs/validation.md). rj, wj = r_j / r_i: the neighbour's regularised radius and weight;
-/// pr_i, pr_j: p / rho^2 of the particle and the neighbour; vxi, vxj: the radial velocities.
+/// inv_rj: 1 / r_j (NeighbourData::ir); pr_i, pr_j: p / rho^2 of the particle and the neighbour;
+/// vxi, vxj: the radial velocities.
 inline void addMomentumRZ(const PairGeometry& g, Lanes mj, const Lanes t[6], Lanes pr_i, Lanes pr_j, Lanes Pi,
-                          Lanes vg, double inv_ri, double ri, Lanes rj, Lanes wj, double vxi, Lanes vxj, LaneSums& s) {
-  const Lanes mr = mj * rj, Pz = 0.5 * Pi * (inv_ri + 1.0 / rj);
+                          Lanes vg, double inv_ri, double ri, Lanes rj, Lanes inv_rj, Lanes wj, double vxi, Lanes vxj,
+                          LaneSums& s) {
+  const Lanes mr = mj * rj, Pz = 0.5 * Pi * (inv_ri + inv_rj);
   s.gr += mr * g.gx;  // sum_j m_j r_j d_r W: the discrete grad(eta) of the hoop balance
-  s.ax += mr * (t[0] * g.gx + t[3] * g.gy + t[4] * g.gz) - mj * Pi * g.gx;
-  s.ay += mr * (t[3] * g.gx + t[1] * g.gy + t[5] * g.gz);  // gy = 0 in r-z: the theta row is the hoop term
-  s.az += mr * (t[4] * g.gx + t[5] * g.gy + (t[2] - Pz) * g.gz);
+  s.ax += mr * (t[0] * g.gx + t[4] * g.gz) - mj * Pi * g.gx;  // T_xy gy = 0 (dot3)
+  // No theta row: T_xy = T_yz = 0 and gy = 0 in r-z (the theta balance is the hoop term), so
+  // s.ay stays 0.
+  s.az += mr * (t[4] * g.gx + (t[2] - Pz) * g.gz);  // T_yz gy = 0
   // Pressure part: the pairwise counterpart of the momentum sum, m_j r_j (p_i / (rho_i^2 r_i) +
   // p_j / (rho_j^2 r_j)) = m_j (w_j p_i / rho_i^2 + p_j / rho_j^2).
   s.du -= 0.5 * mj * (wj * pr_i + pr_j) * vg;
@@ -229,23 +253,23 @@ inline void addPairs(const NeighbourData& a, const NeighbourSet& nb, size_t q0, 
   const Lanes bx = field(b, &NeighbourData::x), bm = field(b, &NeighbourData::m), bV = field(b, &NeighbourData::V);
   PairGeometry g;
   g.dx = a.x - bx; g.dy = a.y - field(b, &NeighbourData::y); g.dz = a.z - field(b, &NeighbourData::z);
-  g.r2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz;
+  g.r2 = dot3<RZ>(g.dx, g.dy, g.dz, g.dx, g.dy, g.dz);
   s.cs_max = maxLanes(s.cs_max, field(b, &NeighbourData::cs));
   Lanes hab = broadcast(k.h), hab2 = broadcast(k.h2), norm = broadcast(k.norm), ih2 = broadcast(k.inv_h2);
   if constexpr (VarH) {
     // docs/model.md 1c: W(r, h_ab), its normalisation (1 / (h_ab sqrt(pi)))^dim.
     hab = pairH(a.h, field(b, &NeighbourData::h));
     hab2 = hab * hab;
-    ih2 = 1.0 / hab2;
-    const Lanes ih = 1.0 / hab;
-    norm = k.dim == 2 ? k.norm1 * ih2 : k.norm1 * ih2 * ih;
+    ih2 = nb.invH2(q0);  // 1 / hab2, from the kernel pass
+    if constexpr (RZ) norm = k.norm1 * ih2;  // rz is 2d (SolverConfig::dim)
+    else norm = k.norm1 * ih2 * (1.0 / hab);
   }
   const Lanes W = norm * nb.kernel(q0);
   g.F = -2.0 * ih2 * W;
   g.gx = g.F * g.dx; g.gy = g.F * g.dy; g.gz = g.F * g.dz;
   const Lanes bvx = field(b, &NeighbourData::vx);
   g.dvx = bvx - a.vx; g.dvy = field(b, &NeighbourData::vy) - a.vy; g.dvz = field(b, &NeighbourData::vz) - a.vz;
-  const Lanes vg = g.dvx * g.gx + g.dvy * g.gy + g.dvz * g.gz;
+  const Lanes vg = dot3<RZ>(g.dvx, g.dvy, g.dvz, g.gx, g.gy, g.gz);
   // r-z: the velocity gradient that is the exact counterpart of the r-weighted momentum sum
   // below weights each neighbour by r_j / r_i, (1/eta_i) sum_j m_j r_j (...) with eta = rho r.
   // With the plain planar weights the strain rate near the axis (r_j / r_i up to 3 between the
@@ -270,10 +294,11 @@ inline void addPairs(const NeighbourData& a, const NeighbourSet& nb, size_t q0, 
     pr_j = open ? zero : pr_j;
     mS = open ? zero : mS;
   }
-  addGradients(g, RZ ? bV * wj : bV, mS, s);
-  const Lanes Pi = viscosity(k, g, hab, hab2, a.c, field(b, &NeighbourData::c), a.rho, field(b, &NeighbourData::rho), a.vf,
+  addGradients<RZ>(g, RZ ? bV * wj : bV, mS, s);
+  const Lanes Pi = viscosity<RZ>(k, g, hab, hab2, a.c, field(b, &NeighbourData::c), a.rho, field(b, &NeighbourData::rho), a.vf,
                              field(b, &NeighbourData::vf), s);
-  if constexpr (RZ) addMomentumRZ(g, bm, t, pr_i, pr_j, Pi, vg, inv_ri, ri, rj, wj, a.vx, bvx, s);
+  if constexpr (RZ)
+    addMomentumRZ(g, bm, t, pr_i, pr_j, Pi, vg, inv_ri, ri, rj, field(b, &NeighbourData::ir), wj, a.vx, bvx, s);
   else addMomentum3d(g, bm, t, pr_i + pr_j, Pi, vg, s);
 }
 

@@ -69,10 +69,12 @@ void RateEvaluator::packParticle(const Particles& P, size_t i) {
   d.T[3] = S(0, 1) * ir2;
   d.T[4] = S(0, 2) * ir2;
   d.T[5] = S(1, 2) * ir2;
+  d.ir = 1.0;
   if (cfg_.geometry == Geometry::RZ) {
     // r-z: the pair sums carry r sigma / eta^2 with eta = rho r (see the momentum sum).
     const double ir = 1.0 / std::max(d.x, cfg_.axisRadius());
     for (double& t : d.T) t *= ir;
+    d.ir = 1.0 / std::max(std::fabs(d.x), cfg_.axisRadius());  // as the pair terms' r_j (ghostData)
   }
 }
 

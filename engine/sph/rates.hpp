@@ -26,6 +26,7 @@ struct NeighbourData {
   double h;      ///< smoothing length (SolverConfig::h unless variable_h)
   double T[6];   ///< sigma / rho^2: xx, yy, zz, xy, xz, yz
   double body;   ///< Body, as a number (the tensionless contact's test of a pair across bodies)
+  double ir;     ///< rz: 1 / max(|x|, axis radius), the regularised inverse ring radius; 3d: 1
 };
 
 struct PairSums;
