@@ -75,6 +75,15 @@ inline Lanes stressField(const NeighbourData* const* p, int c) {
   return Lanes{p[0]->T[c], p[1]->T[c], p[2]->T[c], p[3]->T[c]};
 }
 
+/// a . b of two lane vectors of 3-vectors. RZ: the rings lie in the r-z half-plane y = 0 with
+/// no theta velocity, so every y component (dy, gy, dvy) is exactly 0 and its term is left out:
+/// (a_x b_x + 0) + a_z b_z is a_x b_x + a_z b_z to the bit (up to the sign of a zero result).
+template <bool RZ>
+inline Lanes dot3(Lanes ax, Lanes ay, Lanes az, Lanes bx, Lanes by, Lanes bz) {
+  if constexpr (RZ) return ax * bx + az * bz;
+  else return ax * bx + ay * by + az * bz;
+}
+
 /// One particle's neighbours inside the cut-off, in list order, as pointers to their packed
 /// records, padded to a multiple of kLanes with a massless copy of the particle itself (zero
 /// mass, volume and signal speed, its own position and velocity), which adds exactly 0 to
@@ -85,17 +94,19 @@ class NeighbourSet {
   /// The candidates list[0 .. count) of particle a in packed that lie within the cut-off
   /// (r^2 < rc2, the truncated kernel of docs/model.md 1).
   /// With VarH the cut-off is the pair's, rc2 h_ab^2 (rc2 then in units of h^2).
-  template <bool VarH = false>
+  /// RZ: every y is 0 (dot3).
+  template <bool RZ, bool VarH = false>
   void gather(const NeighbourData& a, const std::vector<NeighbourData>& packed, const uint32_t* list, size_t count,
               double rc2) {
     ptr_.resize(count + kLanes);
     size_t n = 0;
     for (size_t q = 0; q < count; ++q) {
       const NeighbourData* b = &packed[list[q]];
-      const double dx = a.x - b->x, dy = a.y - b->y, dz = a.z - b->z;
+      const double dx = a.x - b->x, dy = RZ ? 0.0 : a.y - b->y, dz = a.z - b->z;
       ptr_[n] = b;
       const double hab = VarH ? 0.5 * (a.h + b->h) : 1.0;
-      n += dx * dx + dy * dy + dz * dz < rc2 * hab * hab;  // branch-free: kept when inside
+      const double r2 = RZ ? dx * dx + dz * dz : dx * dx + dy * dy + dz * dz;
+      n += r2 < rc2 * hab * hab;  // branch-free: kept when inside
     }
     size_ = n;
     pad_ = a;
@@ -106,7 +117,7 @@ class NeighbourSet {
   /// chunks are independent, so that the series of gaussianExp overlaps across neighbours
   /// instead of stalling the pair terms behind it.
   /// With VarH, inv_h2 is ignored: each pair's is 1 / h_ab^2.
-  template <bool VarH = false>
+  template <bool RZ, bool VarH = false>
   void computeKernel(const NeighbourData& a, double inv_h2) {
     w_.resize(padded());
     if (VarH) ih2_.resize(padded());
@@ -120,7 +131,7 @@ class NeighbourSet {
         ih2 = 1.0 / (hab * hab);
         std::memcpy(ih2_.data() + q0, &ih2, sizeof ih2);
       }
-      const Lanes e = gaussianExp(-(dx * dx + dy * dy + dz * dz) * ih2);
+      const Lanes e = gaussianExp(-dot3<RZ>(dx, dy, dz, dx, dy, dz) * ih2);
       std::memcpy(w_.data() + q0, &e, sizeof e);
     }
   }
@@ -146,15 +157,6 @@ class NeighbourSet {
 struct PairGeometry {
   Lanes dx, dy, dz, r2, F, gx, gy, gz, dvx, dvy, dvz;
 };
-
-/// a . b of two lane vectors of 3-vectors. RZ: the rings lie in the r-z half-plane y = 0 with
-/// no theta velocity, so every y component (dy, gy, dvy) is exactly 0 and its term is left out:
-/// (a_x b_x + 0) + a_z b_z is a_x b_x + a_z b_z to the bit (up to the sign of a zero result).
-template <bool RZ>
-inline Lanes dot3(Lanes ax, Lanes ay, Lanes az, Lanes bx, Lanes by, Lanes bz) {
-  if constexpr (RZ) return ax * bx + az * bz;
-  else return ax * bx + ay * by + az * bz;
-}
 
 /// Continuity, the velocity gradient and the kernel-correction moments (docs/model.md 1): the
 /// neighbour's volume Vj and mass mB as the geometry weights them. RZ: the sums of a y (theta)

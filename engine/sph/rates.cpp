@@ -169,8 +169,8 @@ void RateEvaluator::pairLoop(const Particles& P, Rates& out, const std::vector<u
     const uint32_t ki = real_slots_[r];
     const size_t i = packed_src_[ki];
     const NeighbourData& a = packed_[ki];
-    nb.gather<VarH>(a, packed_, list_.data() + list_start_[r], list_start_[r + 1] - list_start_[r], k.rc2);
-    nb.computeKernel<VarH>(a, k.inv_h2);
+    nb.gather<RZ, VarH>(a, packed_, list_.data() + list_start_[r], list_start_[r + 1] - list_start_[r], k.rc2);
+    nb.computeKernel<RZ, VarH>(a, k.inv_h2);
     const double inv_ri = RZ ? 1.0 / std::max(a.x, k.axis_r) : 1.0;
     const double ri = 1.0 / inv_ri;  // r-z: the regularised radius of i (as the weights see it)
     LaneSums lanes;
