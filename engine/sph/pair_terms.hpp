@@ -102,7 +102,7 @@ class NeighbourSet {
     size_t n = 0;
     for (size_t q = 0; q < count; ++q) {
       const NeighbourData* b = &packed[list[q]];
-      const double dx = a.x - b->x, dy = RZ ? 0.0 : a.y - b->y, dz = a.z - b->z;
+      const double dx = a.x - b->x, dy = a.y - b->y, dz = a.z - b->z;
       ptr_[n] = b;
       const double hab = VarH ? 0.5 * (a.h + b->h) : 1.0;
       const double r2 = RZ ? dx * dx + dz * dz : dx * dx + dy * dy + dz * dz;
@@ -135,7 +135,7 @@ class NeighbourSet {
       std::memcpy(w_.data() + q0, &e, sizeof e);
     }
   }
-  /// 1 / h_ab^2 of neighbours q0 .. q0 + kLanes - 1 (computeKernel<true> first): the pair
+  /// 1 / h_ab^2 of neighbours q0 .. q0 + kLanes - 1 (computeKernel with VarH first): the pair
   /// terms reuse the kernel pass's division.
   Lanes invH2(size_t q0) const { return loadLanes(ih2_.data() + q0); }
   /// exp(-r^2 / h^2) of neighbours q0 .. q0 + kLanes - 1 (computeKernel first).
