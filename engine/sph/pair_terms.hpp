@@ -24,7 +24,6 @@ struct PairConstants {
   /// Variable h (docs/model.md 1c): the pair's h_ab = (h_a + h_b) / 2 sets the kernel; its
   /// cut-off is then rc2 h_ab^2 and its normalisation norm1 / h_ab^dim.
   double norm1 = 0.0;
-  int dim = 3;
 };
 
 /// The pair's smoothing length h_ab = (h_a + h_b) / 2 (docs/model.md 1c): one kernel for both

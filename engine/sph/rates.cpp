@@ -160,7 +160,6 @@ void RateEvaluator::pairLoop(const Particles& P, Rates& out, const std::vector<u
     const double rc = cfg_.support * (1.0 + GaussianKernel::kTieTolerance);
     k.rc2 = rc * rc;
     k.norm1 = std::pow(1.0 / std::sqrt(M_PI), cfg_.dim());
-    k.dim = cfg_.dim();
   }
   // The rates of the q-th particle (of the list, or of the sorted order); returns its step.
   const size_t count = active ? active->size() : real_slots_.size();
