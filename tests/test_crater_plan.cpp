@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "util/config_reader.hpp"
+#include "measure/crater_history.hpp"
 #include "scene/crater_plan.hpp"
 #include "scene/particle_count.hpp"
 #include "scene/setup.hpp"
@@ -221,4 +222,53 @@ TEST(CraterPlan, GradedCostCountsCoarseParticlesAtTheirLongerSteps) {
   j["numerics"]["time_steps"] = "global";
   const auto global = planScene(parseScene(j));
   EXPECT_EQ(global["cost"]["particles_per_fine_step"].get<double>(), double(P.size()));
+}
+
+TEST(CraterPlan, ExpectedCostStopsWhereTheAutomaticEndShouldOnTheSameParticleSteps) {
+  // The rule's settling (AutoEndRule: kSettleChecks checks end_time / 100 apart) is the plan's.
+  EXPECT_DOUBLE_EQ(kPlanSettleFraction, AutoEndRule::kSettleChecks / 100.0);
+  auto j = referenceQuartz();
+  j["run"]["end_time"] = 0.3;
+  j["run"]["auto_end"] = true;
+  const Scene s = parseScene(j);
+  const CraterPrediction p = predictCrater(s);
+  ASSERT_TRUE(p.known);
+  const auto plan = planScene(s);
+  const auto& cost = plan["cost"];
+  const auto& e = cost["expected"];
+  // Formed after 0.8 sqrt(D / g) (Melosh 1989), D the predicted rim diameter; stopped 30 ms on.
+  const double formed = 0.8 * std::sqrt(2.0 * p.radius / 9.8);
+  EXPECT_NEAR(e["crater_formed_s"].get<double>(), formed, 1e-12);
+  EXPECT_NEAR(e["end_s"].get<double>(), formed + 0.03, 1e-12);
+  EXPECT_GT(e["end_s"].get<double>(), 0.09);  // the reference crater forms at 75-90 ms
+  EXPECT_LT(e["end_s"].get<double>(), 0.13);
+  // The same particle-steps per simulated second as the bound, to the expected end, at the
+  // geometry's cost; 2 threads faster than one.
+  const double rate = cost["particles_per_fine_step"].get<double>() / cost["time_step_s"].get<double>();
+  EXPECT_NEAR(e["wall_s_one_core"].get<double>(),
+              e["end_s"].get<double>() * rate * e["seconds_per_particle_step_one_core"].get<double>(),
+              1e-9 * e["wall_s_one_core"].get<double>());
+  EXPECT_LT(e["wall_s_two_threads"].get<double>(), e["wall_s_one_core"].get<double>());
+  EXPECT_LT(e["wall_s_one_core"].get<double>(), cost["wall_s_at_most"].get<double>());
+  EXPECT_NE(describePlan(plan).find("expected: the crater formed by ~"), std::string::npos);
+
+  // Without the automatic end, or with no gravity to end the growth: to end_time.
+  j["run"]["auto_end"] = false;
+  EXPECT_DOUBLE_EQ(planScene(parseScene(j))["cost"]["expected"]["end_s"].get<double>(), 0.3);
+  j["run"]["auto_end"] = true;
+  j["gravity"] = 0.0;
+  const auto weightless = planScene(parseScene(j))["cost"]["expected"];
+  EXPECT_DOUBLE_EQ(weightless["end_s"].get<double>(), 0.3);
+  EXPECT_EQ(weightless["crater_formed_s"].get<double>(), 0.0);
+  // A short run ends at its end_time, before the crater has formed.
+  j["gravity"] = 9.8;
+  j["run"]["end_time"] = 0.02;
+  EXPECT_DOUBLE_EQ(planScene(parseScene(j))["cost"]["expected"]["end_s"].get<double>(), 0.02);
+}
+
+TEST(CraterPlan, DurationsReadAsAPersonReadsThem) {
+  EXPECT_EQ(describeDuration(45.2), "45 s");
+  EXPECT_EQ(describeDuration(278.0), "4.6 min");
+  EXPECT_EQ(describeDuration(5018.0), "83.6 min");
+  EXPECT_EQ(describeDuration(19800.0), "5.5 h");
 }

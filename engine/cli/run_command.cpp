@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <thread>
 
 #include "cli/commands.hpp"
 #include "io/atomic_file.hpp"
@@ -89,16 +90,19 @@ void warnCoarseProjectile(const Scene& s) {
                    : "");
 }
 
-/// A run expected to take more than an hour says so before it starts.
-void noteCost(const Scene& s) {
+/// A run expected to take more than an hour (on the threads it was given; 0: the machine's)
+/// says so before it starts.
+void noteCost(const Scene& s, int threads) {
   const nlohmann::json plan = planScene(s);
-  const double wall = plan["cost"]["wall_s_at_most"].get<double>();
+  const auto& e = plan["cost"]["expected"];
+  const int t = threads > 0 ? threads : int(std::thread::hardware_concurrency());
+  const double wall = e[t > 1 ? "wall_s_two_threads" : "wall_s_one_core"].get<double>();
   if (wall < 3600.0) return;
   std::fprintf(stderr,
-               "crater: note: %llu particles, up to %lld steps: up to about %.3g h on 2 cores (crater plan shows the "
+               "crater: note: %llu particles: expected about %s %s (at most %.3g h on 2 cores; crater plan shows the "
                "estimate and cheaper models of the scene)\n",
-               plan["particles"]["total"].get<unsigned long long>(), plan["cost"]["steps_at_most"].get<long long>(),
-               wall / 3600.0);
+               plan["particles"]["total"].get<unsigned long long>(), describeDuration(wall).c_str(),
+               t > 1 ? "with 2 threads" : "on one core", plan["cost"]["wall_s_at_most"].get<double>() / 3600.0);
 }
 
 }  // namespace
@@ -129,7 +133,7 @@ int runRun(const RunOptions& o) {
   }
   if (!o.resume || !fs::exists(fs::path(o.out) / "checkpoint.bin")) clearOutputs(o.out);
   warnCoarseProjectile(s);
-  if (!o.quiet) noteCost(s);
+  if (!o.quiet) noteCost(s, o.threads);
   Simulation sim(std::move(s));
   crater::RunOptions ro;
   ro.out_dir = o.out;

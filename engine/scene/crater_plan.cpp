@@ -1,5 +1,6 @@
 #include "scene/crater_plan.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -10,15 +11,44 @@ namespace crater {
 
 namespace {
 /// Wall time per particle and step (two rate evaluations) on the 2-core machine of
-/// docs/performance.md. Global steps (studies/rz_vs_3d.json): 1.20 and 1.39 us for the 3d
-/// quarter, 0.94 and 0.69 us for rz, at h = 0.5 and 0.25 cm; the 3d figure, so that the bound is
-/// not optimistic. Individual steps pay the bookkeeping of the stages on top: 1.46 us on
-/// the 3d quarter of the reference scene (2 threads, 8fdaf4c; docs/performance.md, the 3d
-/// reference run), 1.40-1.56 us for the reference rz scene (4 replicates, one thread each, two
-/// at a time); the larger, again.
+/// docs/performance.md, for the bound ("at most"). Global steps (studies/rz_vs_3d.json): 1.20 and
+/// 1.39 us for the 3d quarter, 0.94 and 0.69 us for rz, at h = 0.5 and 0.25 cm; the 3d figure,
+/// so that the bound is not optimistic. Individual steps pay the bookkeeping of the stages on
+/// top: 1.46 us on the 3d quarter of the reference scene (2 threads, 8fdaf4c; docs/performance.md,
+/// the 3d reference run), 1.40-1.56 us for the reference rz scene (4 replicates, one thread each,
+/// two at a time); the larger, again.
 constexpr double kSecondsPerParticleStep = 1.2e-6;
 constexpr double kSecondsPerParticleStepIndividual = 1.6e-6;
+/// The expected cost: one core's wall time per particle-step of this build (c9cd669), after the
+/// settling (docs/performance.md, "What crater plan expects"): rz 0.83-0.99 us (the reference at
+/// 0.129 cm to its automatic end, uniform and graded, one thread each, two at a time; 0.96 us
+/// to 20 ms), 3d 2.1 us (the quarter at 0.387 cm to 4 ms). A run on 2 threads against 1: rz
+/// 1.25x (the 20 ms run), 3d 1.42x there and 1.65x on whole graded quarters and hemispheres
+/// (1.27-1.28 us per particle-step on 2 threads).
+constexpr double kRzSecondsPerParticleStep = 1.0e-6;
+constexpr double k3dSecondsPerParticleStep = 2.1e-6;
+constexpr double kRzTwoThreadSpeedup = 1.25;
+constexpr double k3dTwoThreadSpeedup = 1.5;
 }  // namespace
+
+ExpectedCost expectedCost(const Scene& s, const CraterPrediction& p, double particle_steps_per_s_of_sim) {
+  ExpectedCost e;
+  e.end_s = s.run.end_time;
+  if (s.run.auto_end && s.projectile.present && p.known && s.gravity > 0.0) {
+    // The crater's growth stops after about 0.8 sqrt(D / g) in the gravity regime (Melosh 1989,
+    // Impact Cratering, ch. 7), D = 2 R its rim diameter; the automatic end stops
+    // kPlanSettleFraction end_time after it has formed (AutoEndRule). The reference scenes at
+    // 100 m/s: 103.5 (quartz) and 106 ms (glass) against 99-120 ms measured in 38 jitter
+    // replicates (docs/performance.md, "What crater plan expects").
+    e.formed_s = 0.8 * std::sqrt(2.0 * p.radius / s.gravity);
+    e.end_s = std::min(s.run.end_time, e.formed_s + kPlanSettleFraction * s.run.end_time);
+  }
+  const bool rz = s.geometry == Geometry::RZ;
+  e.seconds_per_particle_step = rz ? kRzSecondsPerParticleStep : k3dSecondsPerParticleStep;
+  e.two_thread_speedup = rz ? kRzTwoThreadSpeedup : k3dTwoThreadSpeedup;
+  e.wall_one_core_s = e.end_s * particle_steps_per_s_of_sim * e.seconds_per_particle_step;
+  return e;
+}
 
 namespace {
 
@@ -40,7 +70,9 @@ nlohmann::json particlesAndCost(const Scene& s) {
   const double per_step = s.individual_steps ? kSecondsPerParticleStepIndividual : kSecondsPerParticleStep;
   // With individual steps a graded target's coarse shells take longer steps (ParticleCount::
   // stepped); with global steps every particle takes the fine one.
-  const double wall = steps * (s.individual_steps ? n.stepped : n.total) * per_step;
+  const double per_fine_step = s.individual_steps ? n.stepped : n.total;
+  const double wall = steps * per_fine_step * per_step;
+  const ExpectedCost e = expectedCost(s, predictCrater(s), per_fine_step / dt);
   nlohmann::json j;
   auto count = [](double v) { return nlohmann::json(static_cast<unsigned long long>(std::llround(v))); };
   j["particles"] = {{"total", count(n.total)}, {"target", count(n.target)}, {"wall", count(n.wall)},
@@ -53,7 +85,12 @@ nlohmann::json particlesAndCost(const Scene& s) {
                {"auto_end", s.run.auto_end},
                {"time_steps", s.individual_steps ? "individual" : "global"},
                {"particles_per_fine_step", s.individual_steps ? n.stepped : n.total},
-               {"seconds_per_particle_step", per_step}};
+               {"seconds_per_particle_step", per_step},
+               {"expected", {{"end_s", e.end_s},
+                             {"crater_formed_s", e.formed_s},
+                             {"seconds_per_particle_step_one_core", e.seconds_per_particle_step},
+                             {"wall_s_one_core", e.wall_one_core_s},
+                             {"wall_s_two_threads", e.wall_one_core_s / e.two_thread_speedup}}}};
   return j;
 }
 
@@ -108,6 +145,7 @@ nlohmann::json alternatives(const Scene& s) {
                    {"set", m.set},
                    {"particles", pc["particles"]["total"]},
                    {"wall_s_at_most", pc["cost"]["wall_s_at_most"]},
+                   {"wall_s_expected_one_core", pc["cost"]["expected"]["wall_s_one_core"]},
                    {"agreement", agreement}});
   }
   return out;
@@ -149,6 +187,14 @@ nlohmann::json planScene(const Scene& s) {
   // A graded target: its other geometries are not costed (its lattice is built to be counted).
   j["alternatives"] = s.graded() ? nlohmann::json::array() : alternatives(s);
   return j;
+}
+
+std::string describeDuration(double seconds) {
+  char text[32];
+  if (seconds < 120.0) std::snprintf(text, sizeof text, "%.0f s", seconds);
+  else if (seconds < 7200.0) std::snprintf(text, sizeof text, "%.1f min", seconds / 60.0);
+  else std::snprintf(text, sizeof text, "%.1f h", seconds / 3600.0);
+  return text;
 }
 
 std::string describePlan(const nlohmann::json& j) {
@@ -194,6 +240,22 @@ std::string describePlan(const nlohmann::json& j) {
                 k["auto_end"].get<bool>() ? " (auto end: usually fewer)" : "", k["wall_s_at_most"].get<double>(),
                 1e6 * k["seconds_per_particle_step"].get<double>());
   out += line;
+  const auto& e = k["expected"];
+  std::string when;
+  if (e["crater_formed_s"].get<double>() > 0.0) {
+    std::snprintf(line, sizeof line,
+                  "the crater formed by ~%.0f ms (0.8 sqrt(2 R / g), Melosh 1989), the automatic end at ~%.0f ms",
+                  1e3 * e["crater_formed_s"].get<double>(), 1e3 * e["end_s"].get<double>());
+    when = line;
+  } else {
+    std::snprintf(line, sizeof line, "to %.3g s", e["end_s"].get<double>());
+    when = line;
+  }
+  std::snprintf(line, sizeof line, "expected: %s: about %s on one core, %s with 2 threads (%.2g us per particle-step)\n",
+                when.c_str(), describeDuration(e["wall_s_one_core"].get<double>()).c_str(),
+                describeDuration(e["wall_s_two_threads"].get<double>()).c_str(),
+                1e6 * e["seconds_per_particle_step_one_core"].get<double>());
+  out += line;
   const double per_fine = k.value("particles_per_fine_step", n["total"].get<double>());
   if (per_fine < 0.999 * n["total"].get<double>()) {
     std::snprintf(line, sizeof line,
@@ -205,8 +267,9 @@ std::string describePlan(const nlohmann::json& j) {
   if (j.contains("geometry_auto")) out += "geometry auto: " + j["geometry_auto"].get<std::string>() + "\n";
   if (!j["alternatives"].empty()) out += "the same scene modelled otherwise:\n";
   for (const auto& a : j["alternatives"]) {
-    std::snprintf(line, sizeof line, "  %-20s %8llu particles, about %.3g s wall: %s\n      (%s)\n",
+    std::snprintf(line, sizeof line, "  %-20s %8llu particles, expected %s on one core (at most %.3g s on 2): %s\n      (%s)\n",
                   a["model"].get<std::string>().c_str(), a["particles"].get<unsigned long long>(),
+                  describeDuration(a["wall_s_expected_one_core"].get<double>()).c_str(),
                   a["wall_s_at_most"].get<double>(), a["agreement"].get<std::string>().c_str(),
                   a["set"].get<std::string>().c_str());
     out += line;

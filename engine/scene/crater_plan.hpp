@@ -18,9 +18,28 @@ std::string modelName(const Scene& s);
 /// options that select it and how its result compares (measured, docs/validation.md).
 nlohmann::json alternatives(const Scene& s);
 
+/// The automatic end's settling, as a fraction of run.end_time: AutoEndRule's kSettleChecks
+/// checks, end_time / 100 apart (measure/crater_history.hpp; test_crater_plan holds them equal).
+constexpr double kPlanSettleFraction = 0.1;
+
+/// What a run is expected to cost, beside the bound: to the automatic end the crater scaling
+/// predicts (run.end_time without one), at the measured cost of this build.
+struct ExpectedCost {
+  double end_s = 0.0;        ///< the expected stop [s]
+  double formed_s = 0.0;     ///< when the crater is expected to have formed [s]; 0: not predicted
+  double seconds_per_particle_step = 0.0;  ///< one core's, for the geometry
+  double two_thread_speedup = 1.0;         ///< one run on 2 threads against 1, measured
+  double wall_one_core_s = 0.0;
+};
+/// The expected cost of scene s with prediction p, whose run takes particle_steps_per_s_of_sim
+/// particle-steps per simulated second.
+ExpectedCost expectedCost(const Scene& s, const CraterPrediction& p, double particle_steps_per_s_of_sim);
+
 /// Everything `crater plan` prints, as JSON: prediction, checks, particles, time step, cost,
 /// and the alternatives.
 nlohmann::json planScene(const Scene& s);
+/// A duration as a person reads it: "45 s", "4.6 min", "1.4 h".
+std::string describeDuration(double seconds);
 /// The plan as a few lines of text.
 std::string describePlan(const nlohmann::json& plan);
 
