@@ -36,9 +36,9 @@ ExpectedCost expectedCost(const Scene& s, const CraterPrediction& p, double part
   e.end_s = s.run.end_time;
   if (s.run.auto_end && s.projectile.present && p.known && s.gravity > 0.0) {
     // The crater's growth stops after about 0.8 sqrt(D / g) in the gravity regime (Melosh 1989,
-    // Impact Cratering, ch. 7), D = 2 R its rim diameter; the automatic end stops
+    // Impact Cratering: A Geologic Process), D = 2 R its rim diameter; the automatic end stops
     // kPlanSettleFraction end_time after it has formed (AutoEndRule). The reference scenes at
-    // 100 m/s: 103.5 (quartz) and 106 ms (glass) against 99-120 ms measured in 38 jitter
+    // 100 m/s: 103.5 (quartz) and 106 ms (glass) against 102-123 ms measured in jitter
     // replicates (docs/performance.md, "What crater plan expects").
     e.formed_s = 0.8 * std::sqrt(2.0 * p.radius / s.gravity);
     e.end_s = std::min(s.run.end_time, e.formed_s + kPlanSettleFraction * s.run.end_time);
@@ -84,7 +84,7 @@ nlohmann::json particlesAndCost(const Scene& s) {
                {"wall_s_at_most", wall},
                {"auto_end", s.run.auto_end},
                {"time_steps", s.individual_steps ? "individual" : "global"},
-               {"particles_per_fine_step", s.individual_steps ? n.stepped : n.total},
+               {"particles_per_fine_step", per_fine_step},
                {"seconds_per_particle_step", per_step},
                {"expected", {{"end_s", e.end_s},
                              {"crater_formed_s", e.formed_s},
