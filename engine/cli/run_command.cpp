@@ -90,8 +90,8 @@ void warnCoarseProjectile(const Scene& s) {
                    : "");
 }
 
-/// A run expected to take more than an hour (on the threads it was given; 0: the machine's)
-/// says so before it starts.
+/// A run expected to take more than an hour says so before it starts: on one core if it was
+/// given one thread, else the plan's 2-thread figure (0 threads: the machine's cores).
 void noteCost(const Scene& s, int threads) {
   const nlohmann::json plan = planScene(s);
   const auto& e = plan["cost"]["expected"];

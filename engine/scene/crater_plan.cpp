@@ -53,7 +53,7 @@ ExpectedCost expectedCost(const Scene& s, const CraterPrediction& p, double part
 namespace {
 
 /// Particles and cost of a scene as it would run, counted on its lattice without building it.
-nlohmann::json particlesAndCost(const Scene& s) {
+nlohmann::json particlesAndCost(const Scene& s, const CraterPrediction& p) {
   const Material tm = s.targetMaterial();
   const ParticleCount n = countParticles(s);
   const double c_sand = tm.granular.vp(tm.granular.rho0() * s.gravity * s.target.depth + 1.0);
@@ -72,7 +72,7 @@ nlohmann::json particlesAndCost(const Scene& s) {
   // stepped); with global steps every particle takes the fine one.
   const double per_fine_step = s.individual_steps ? n.stepped : n.total;
   const double wall = steps * per_fine_step * per_step;
-  const ExpectedCost e = expectedCost(s, predictCrater(s), per_fine_step / dt);
+  const ExpectedCost e = expectedCost(s, p, per_fine_step / dt);
   nlohmann::json j;
   auto count = [](double v) { return nlohmann::json(static_cast<unsigned long long>(std::llround(v))); };
   j["particles"] = {{"total", count(n.total)}, {"target", count(n.target)}, {"wall", count(n.wall)},
@@ -107,6 +107,7 @@ std::string modelName(const Scene& s) {
 nlohmann::json alternatives(const Scene& s) {
   nlohmann::json out = nlohmann::json::array();
   if (s.target.periodic) return out;  // a periodic box has no mirror plane and no axis
+  const CraterPrediction crater = predictCrater(s);  // the same in every geometry
   const bool vertical = !s.projectile.present || s.projectile.angle_deg == 90.0;
   struct Model {
     Geometry g;
@@ -134,7 +135,7 @@ nlohmann::json alternatives(const Scene& s) {
     a.symmetry_x = m.x;
     a.symmetry_y = m.y;
     if (modelName(a) == modelName(s)) continue;
-    const nlohmann::json pc = particlesAndCost(a);
+    const nlohmann::json pc = particlesAndCost(a, crater);
     std::string agreement = m.agreement;
     if (m.g == Geometry::RZ && s.projectile.present) {
       char here[64];
@@ -179,7 +180,7 @@ nlohmann::json planScene(const Scene& s) {
                            {"value_m", s.h},
                            {"needed_m", s.projectile.radius},
                            {"ok", s.h < s.projectile.radius}});
-  const nlohmann::json pc = particlesAndCost(s);
+  const nlohmann::json pc = particlesAndCost(s, p);
   j["particles"] = pc["particles"];
   j["cost"] = pc["cost"];
   j["model"] = modelName(s);
@@ -246,11 +247,10 @@ std::string describePlan(const nlohmann::json& j) {
     std::snprintf(line, sizeof line,
                   "the crater formed by ~%.0f ms (0.8 sqrt(2 R / g), Melosh 1989), the automatic end at ~%.0f ms",
                   1e3 * e["crater_formed_s"].get<double>(), 1e3 * e["end_s"].get<double>());
-    when = line;
   } else {
     std::snprintf(line, sizeof line, "to %.3g s", e["end_s"].get<double>());
-    when = line;
   }
+  when = line;
   std::snprintf(line, sizeof line, "expected: %s: about %s on one core, %s with 2 threads (%.2g us per particle-step)\n",
                 when.c_str(), describeDuration(e["wall_s_one_core"].get<double>()).c_str(),
                 describeDuration(e["wall_s_two_threads"].get<double>()).c_str(),
